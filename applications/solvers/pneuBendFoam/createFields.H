@@ -1,0 +1,90 @@
+Info<< "Reading field p (kinematic pressure)\n" << endl;
+volScalarField p
+(
+    IOobject
+    (
+        "p",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+Info<< "Reading field U\n" << endl;
+volVectorField U
+(
+    IOobject
+    (
+        "U",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+#include "createPhi.H"
+
+label pRefCell = 0;
+scalar pRefValue = 0.0;
+setRefCell(p, pimple.dict(), pRefCell, pRefValue);
+mesh.setFluxRequired(p.name());
+
+singlePhaseTransportModel laminarTransport(U, phi);
+
+// Gas density [kg/m^3]: converts the particles' force density to the
+// kinematic source and the kinematic pressure to pascals.
+const dimensionedScalar rhoGas("rho", dimDensity, laminarTransport);
+if (rhoGas.value() <= 0)
+{
+    FatalIOErrorInFunction(laminarTransport)
+        << "Entry 'rho' in " << laminarTransport.objectPath()
+        << " must be > 0 (kg/m^3), found " << rhoGas.value()
+        << exit(FatalIOError);
+}
+Info<< "Gas density rho = " << rhoGas.value() << " kg/m^3, dynamic viscosity"
+    << " mu = rho*nu = "
+    << rhoGas.value()*gMax(laminarTransport.nu()().primitiveField())
+    << " Pa s" << nl << endl;
+
+autoPtr<incompressible::turbulenceModel> turbulence
+(
+    incompressible::turbulenceModel::New(U, phi, laminarTransport)
+);
+
+#include "readGravitationalAcceleration.H"
+
+// Momentum source of the particles on the gas per unit volume [N/m^3]
+// (S in the equations above; zero without a cloud)
+volVectorField particleMomentumSource
+(
+    IOobject
+    (
+        "particleMomentumSource",
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::NO_WRITE
+    ),
+    mesh,
+    dimensionedVector(dimForce/dimVolume, Zero)
+);
+
+// Face flux of the body forces per unit mass, g - S/rho, for the pressure
+// equation (updated each time step in bodyForceFlux.H)
+surfaceScalarField phiBodyForces
+(
+    IOobject
+    (
+        "phiBodyForces",
+        runTime.timeName(),
+        mesh
+    ),
+    (g & mesh.Sf())
+);
+
+#include "createMRF.H"
+#include "createFvOptions.H"

@@ -1,0 +1,118 @@
+/*---------------------------------------------------------------------------*\
+    pneuBend: CFD-DEM of dilute pneumatic conveying through pipe bends
+-------------------------------------------------------------------------------
+Application
+    pneuBendFoam
+
+Group
+    grpLagrangianSolvers
+
+Description
+    Transient solver for the incompressible, turbulent gas of dilute
+    pneumatic conveying, with the particle phase coupled through a momentum
+    source.
+
+    The gas is void-free: no gas volume fraction enters continuity or
+    momentum,
+
+        div(U) = 0
+        ddt(U) + div(phi, U) - div(nuEff dev2(grad(U)))
+            = -grad(p) + g - S/rho
+
+    with p the kinematic pressure (static pressure / rho, hydrostatic head
+    included), g gravity from constant/g and S the particles' momentum
+    source per unit volume [N/m^3] (the drag impulse of the particles in a
+    cell over the gas step, divided by the step and the cell volume).
+    Gravity and the particle source enter the pressure equation as face
+    fluxes (as body forces are treated in OpenFOAM's buoyant and DPM
+    solvers), so that a force balanced by a pressure gradient gives no
+    spurious velocity and no checkerboard pressure.
+
+    PIMPLE pressure-velocity coupling; turbulence from
+    constant/turbulenceProperties (the base cases use standard k-epsilon
+    with wall functions); fvOptions are applied to U.
+
+    The particle cloud advances once per gas time step, before the PIMPLE
+    loop, and supplies S; until a cloud is configured S is zero and the
+    solver is a single-phase gas solver.
+
+Usage
+    In a case folder:  blockMesh && pneuBendFoam
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "singlePhaseTransportModel.H"
+#include "turbulentTransportModel.H"
+#include "pimpleControl.H"
+#include "fvOptions.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Transient solver for the incompressible, void-free gas of dilute"
+        " pneumatic conveying, two-way coupled to a DEM particle cloud."
+    );
+
+    #include "postProcess.H"
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createControl.H"
+    #include "createTimeControls.H"
+    #include "createFields.H"
+    #include "initContinuityErrs.H"
+    #include "CourantNo.H"
+    #include "setInitialDeltaT.H"
+
+    turbulence->validate();
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        #include "readTimeControls.H"
+        #include "CourantNo.H"
+        #include "setDeltaT.H"
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        // The particle cloud advances here, once per gas step and outside
+        // the PIMPLE loop, and fills particleMomentumSource.
+        #include "bodyForceFlux.H"
+
+        while (pimple.loop())
+        {
+            #include "UEqn.H"
+
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+
+            if (pimple.turbCorr())
+            {
+                laminarTransport.correct();
+                turbulence->correct();
+            }
+        }
+
+        runTime.write();
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //
