@@ -1,0 +1,8 @@
+# pneuBendDEMCore: the pure C++17 DEM core (no OpenFOAM). Public headers: include/pneuBendDEM/*.hpp
+file(GLOB demCoreSources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(pneuBendDEMCore SHARED ${demCoreSources})
+target_include_directories(pneuBendDEMCore PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(pneuBendDEMCore PUBLIC Eigen3::Eigen)
+target_compile_features(pneuBendDEMCore PUBLIC cxx_std_17)
+set_target_properties(pneuBendDEMCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,231 @@
+#pragma once
+// DEMSystem: the DEM driver. Owns particles, walls, outlets, injectors, the material
+// pair table and the neighbour list, and advances the particles by step(dt).
+//
+// How an adapter drives it:
+//   DEMSystem dem(settings);
+//   int m = dem.materials().addParticleMaterial(...); int w = dem.materials().addWallMaterial(...);
+//   dem.materials().setParticleParticle(m, m, ...); dem.materials().setParticleWall(m, w, ...);
+//   dem.walls().addSurface(points, faces, facePatch, true);   // mesh wall faces
+//   dem.setPatchWallMaterial(patch, w);                        // default wall material 0
+//   dem.addOutlet(Outlet::fromFaces(...));
+//   dem.addInjector(injectorSettings, InjectionRegion::fromFaces(...), SizeDistribution::...);
+//   dem.setExternalForceCallback([&](ParticleStore& p, double t) { /* fill p.externalForce */ });
+//   dem.setContactRegionClassifier(2, classifier);
+//   loop: dem.step(dt);  read dem.contactStatistics(), dem.particles().externalImpulse,
+//         dem.takeRemovedParticles(); dem.resetExternalImpulse(); ...
+//   dem.writeState(os) / dem.readState(is) (same configuration, then read).
+//
+// One step (velocity Verlet, translation and rotation):
+//   1. v += (F_contact + F_ext)/m dt/2 + g dt/2, w += T/I dt/2, then the rolling
+//      resistance (CDT) reduces |w| by at most |w| (no reversal within a step);
+//      externalImpulse += F_ext dt/2
+//   2. x += v dt; track the largest displacement since the last neighbour build
+//   3. remove particles that left through an outlet (exited) or left the wall box (lost)
+//   4. injection (by mass)
+//   5. rebuild neighbour/wall candidate lists if a particle moved > skin/2 or the set changed
+//   6. external-force callback (F_ext at the new positions, half-step velocities)
+//   7. contact forces (pairs and walls), statistics; particles found behind a wall face
+//      are flagged
+//   8. second half kick as in 1; remove flagged particles (lost)
+// The contact forces use the half-step velocities (standard for velocity-dependent
+// damping in DEM Verlet schemes).
+
+#include "pneuBendDEM/ContactModel.hpp"
+#include "pneuBendDEM/ContactStatistics.hpp"
+#include "pneuBendDEM/Injector.hpp"
+#include "pneuBendDEM/MaterialPairTable.hpp"
+#include "pneuBendDEM/NeighbourList.hpp"
+#include "pneuBendDEM/Outlet.hpp"
+#include "pneuBendDEM/ParticleStore.hpp"
+#include "pneuBendDEM/TimeStepCheck.hpp"
+#include "pneuBendDEM/WallMesh.hpp"
+
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pneuBend {
+namespace dem {
+
+struct DEMSettings {
+    Vec3 gravity = Vec3(0.0, -9.81, 0.0);  ///< [m/s^2]
+    double skin = 0.4e-3;                  ///< Verlet skin [m] > 0
+    ContactModelSettings contactModel;
+    int spatialSortInterval = 25;          ///< neighbour builds between spatial sorts (0: never)
+    bool recordContactStatistics = true;
+    std::size_t reserveParticles = 4096;
+    double overlapRatioLimit = 0.5;        ///< checkState: overlap / radius above this is unstable
+    double speedLimit = 200.0;             ///< checkState: speeds above this [m/s] are unstable
+
+    void validate() const;
+};
+
+/// The running account of particles and mass. injectedMass == inDomainMass + exitedMass
+/// + lostMass to round-off; lost must stay zero in a sane run.
+struct MassAccount {
+    std::uint64_t injectedCount = 0, exitedCount = 0, lostCount = 0;
+    double injectedMass = 0.0, exitedMass = 0.0, lostMass = 0.0;
+    std::uint64_t inDomainCount = 0;
+    double inDomainMass = 0.0;
+};
+
+/// A particle removed from the domain (exited through an outlet or lost).
+struct RemovedParticle {
+    ParticleId id;
+    Vec3 position, velocity;
+    double mass;
+    Vec3 externalImpulse;  ///< its accumulated external impulse since the last reset
+    int outlet;            ///< outlet index, or -1 if lost
+    std::string reason;    ///< "outlet <name>", "penetrated wall", "left wall bounding box"
+};
+
+/// Result of checkState(): healthy or a list of problems.
+struct StateDiagnosis {
+    bool healthy = true;
+    std::vector<std::string> problems;
+    std::string summary() const;
+};
+
+class DEMSystem {
+public:
+    explicit DEMSystem(DEMSettings settings = DEMSettings{});
+    ~DEMSystem();
+    DEMSystem(const DEMSystem&) = delete;
+    DEMSystem& operator=(const DEMSystem&) = delete;
+
+    // ---- configuration ----
+    MaterialPairTable& materials() { return materials_; }
+    const MaterialPairTable& materials() const { return materials_; }
+    /// The wall surface; add faces before the first step (later changes: call wallsChanged()).
+    WallMesh& walls() { return walls_; }
+    const WallMesh& walls() const { return walls_; }
+    void wallsChanged() { wallGridReach_ = 0.0; needsRebuild_ = true; }
+    /// Wall material of a patch (default 0 for every patch).
+    void setPatchWallMaterial(int patch, int wallMaterial);
+    std::size_t addOutlet(const Outlet& outlet);
+    const std::vector<Outlet>& outlets() const { return outlets_; }
+    /// Adds an injector; the particle density comes from its material.
+    std::size_t addInjector(const InjectorSettings& settings, const InjectionRegion& region,
+                            const SizeDistribution& sizes);
+    const Injector& injector(std::size_t index) const { return *injectors_.at(index); }
+    std::size_t injectorCount() const { return injectors_.size(); }
+
+    /// Manual injection; throws InvalidParameter for bad values. Returns the new id.
+    /// (Overlaps are not checked: tests and files are trusted.)
+    ParticleId addParticle(const ParticleInit& init);
+    std::vector<ParticleId> addParticles(const std::vector<ParticleInit>& inits);
+
+    /// Called every step before the contact forces; must fill particles.externalForce
+    /// for indices [0, ownedCount()) (entries not written keep their previous value).
+    using ExternalForceCallback = std::function<void(ParticleStore& particles, double time)>;
+    void setExternalForceCallback(ExternalForceCallback callback) { externalForce_ = std::move(callback); }
+    /// Convenience: a per-particle functor, evaluated for every owned particle each step.
+    using ExternalForceFunctor = std::function<Vec3(const ParticleStore& particles, std::size_t index, double time)>;
+    void setExternalForceFunctor(ExternalForceFunctor functor);
+    /// Zeroes externalImpulse of all particles (after the coupling has read them).
+    void resetExternalImpulse();
+
+    void setContactRegionClassifier(int regionCount, ContactRegionClassifier classifier);
+    const ContactStatistics& contactStatistics() const { return statistics_; }
+    ContactStatistics& contactStatistics() { return statistics_; }
+    void resetContactStatistics() { statistics_.reset(); }
+
+    // ---- running ----
+    /// Advances by dt (> 0) [s].
+    void step(double dt);
+    /// n steps of dt.
+    void run(double dt, std::size_t steps);
+
+    // ---- state and diagnostics ----
+    ParticleStore& particles() { return particles_; }
+    const ParticleStore& particles() const { return particles_; }
+    const NeighbourList& neighbourList() const { return neighbours_; }
+    double time() const { return time_; }
+    std::uint64_t stepCount() const { return stepCount_; }
+    const DEMSettings& settings() const { return settings_; }
+    MassAccount massAccount() const;
+    /// Removed particles since the last call (exited and lost), for the coupling.
+    std::vector<RemovedParticle> takeRemovedParticles();
+    /// Number of wall contacts (clusters) of each owned particle at the last force evaluation.
+    const std::vector<std::uint8_t>& wallContactCount() const { return wallContactCount_; }
+    /// Normal force magnitude of each particle's wall contacts summed, last evaluation [N].
+    const std::vector<double>& wallNormalForce() const { return wallNormalForce_; }
+
+    double kineticEnergy() const;    ///< translational + rotational [J]
+    double potentialEnergy() const;  ///< -sum m g . x [J]
+    double elasticEnergy() const { return elasticEnergy_; }  ///< Hertz energy, last evaluation [J]
+    double maxOverlapRatio() const { return maxOverlapRatio_; }  ///< last evaluation
+
+    /// Time-step check for the smallest particle present or injectable.
+    TimeStepReport checkTimeStep(double dt, double maxImpactSpeed) const;
+    /// NaN, excessive overlap, excessive speed, lost particles, mass-balance mismatch.
+    StateDiagnosis checkState() const;
+
+    /// Full dynamic state at full precision (particles, contact histories, injector RNGs
+    /// and accumulators, account, time). readState requires the same configuration.
+    void writeState(std::ostream& out) const;
+    void readState(std::istream& in);
+
+private:
+    void prepare();
+    void ensureWallGrid(double maxRadius);
+    void captureHistories();
+    void rebuildNeighbours(bool fromReferencePositions);
+    void spatialSort();
+    void kick(double halfStep);
+    double drift(double dt);
+    void removeLeavers();
+    void removeParticle(std::size_t index, int outlet, const std::string& reason);
+    void injectParticles(double dt);
+    void computeForces(double tangentialIncrementTime, bool record);
+    template <RollingModel rolling, bool record>
+    void pairForces(double tangentialIncrementTime);
+    template <RollingModel rolling, bool record>
+    void wallForces(double tangentialIncrementTime);
+    int classify(const ContactPointInfo& info) const;
+    double maxParticleRadius() const;
+
+    DEMSettings settings_;
+    MaterialPairTable materials_;
+    WallMesh walls_;
+    std::vector<int> patchWallMaterial_;
+    std::vector<int> facetWallMaterial_;
+    std::vector<Outlet> outlets_;
+    std::vector<std::unique_ptr<Injector>> injectors_;
+    ParticleStore particles_;
+    NeighbourList neighbours_;
+    ExternalForceCallback externalForce_;
+    ContactRegionClassifier classifier_;
+    ContactStatistics statistics_;
+
+    // Verlet wall lists: facets within r + skin of each particle at the last build (CSR).
+    std::vector<std::uint32_t> wallCandidateStart_;
+    std::vector<std::uint32_t> wallCandidates_;
+    double wallGridReach_ = 0.0;
+
+    std::vector<PairHistory> pendingHistories_;
+    bool historiesCaptured_ = false;
+    bool needsRebuild_ = true;
+    bool forcesValid_ = false;
+    std::uint64_t rebuildCounter_ = 0;
+    double time_ = 0.0;
+    std::uint64_t stepCount_ = 0;
+    ParticleId nextId_ = 0;
+
+    MassAccount account_;
+    std::vector<RemovedParticle> removed_;
+    std::vector<std::size_t> flaggedLost_;
+    std::vector<std::uint8_t> wallContactCount_;
+    std::vector<double> wallNormalForce_;
+    std::vector<ParticleInit> createdBuffer_;
+    std::vector<std::size_t> nearInjectorBuffer_;
+    double elasticEnergy_ = 0.0;
+    double maxOverlapRatio_ = 0.0;
+    double cosWallMergeAngle_ = 0.0;
+};
+
+} // namespace dem
+} // namespace pneuBend

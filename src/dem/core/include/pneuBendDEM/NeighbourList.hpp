@@ -1,0 +1,80 @@
+#pragma once
+// Verlet neighbour list of particle pairs built with a cell-linked list.
+//
+// build() bins the particles' referencePosition (set to the current position by the
+// caller before a normal rebuild) into cubic cells of edge >= 2 r_max + skin and stores
+// every pair (i < j) with |x_i - x_j| < r_i + r_j + skin. The list stays valid until a
+// particle has moved more than skin/2 from its referencePosition (the caller checks that
+// and rebuilds). Each pair carries its tangential contact history; a rebuild transfers
+// the history of pairs in contact by particle id, so it survives reordering.
+// Cost: O(N) per build (dense cell array over the particles' bounding box, only the used
+// cells are reset), no allocation once the capacities have grown.
+
+#include "pneuBendDEM/ParticleStore.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace pneuBend {
+namespace dem {
+
+/// One candidate pair and its contact history.
+struct ParticlePair {
+    std::uint32_t first = 0;   ///< index (first < second)
+    std::uint32_t second = 0;
+    Vec3 tangentialDisplacement = Vec3::Zero();
+    bool inContact = false;    ///< the pair was in contact at the last force evaluation
+};
+
+/// History of a pair in contact, keyed by ids (for rebuilds and restart files).
+struct PairHistory {
+    ParticleId firstId = 0;
+    ParticleId secondId = 0;
+    Vec3 tangentialDisplacement = Vec3::Zero();
+};
+
+class NeighbourList {
+public:
+    explicit NeighbourList(double skin = 0.5e-3);
+
+    double skin() const { return skin_; }
+    void setSkin(double skin);
+
+    /// Rebuilds the pair list from particles.referencePosition (all particles, ghosts
+    /// included), transferring the contact history of the previous list.
+    void build(const ParticleStore& particles);
+    /// Rebuilds and sets the contact history from `histories` instead (restart).
+    void build(const ParticleStore& particles, const std::vector<PairHistory>& histories);
+
+    std::vector<ParticlePair>& pairs() { return pairs_; }
+    const std::vector<ParticlePair>& pairs() const { return pairs_; }
+
+    /// Histories of the pairs in contact (ids), e.g. for writing a restart file.
+    std::vector<PairHistory> contactHistories(const ParticleStore& particles) const;
+
+    /// Linear cell index of each particle at the last build (for spatial sorting).
+    const std::vector<std::int64_t>& cellOfParticle() const { return cellOfParticle_; }
+    double cellSize() const { return cellSize_; }
+    std::uint64_t buildCount() const { return buildCount_; }
+
+    /// Reference: all pairs (i < j) with |x_i - x_j| < r_i + r_j + extra, by brute force.
+    static std::vector<std::pair<std::uint32_t, std::uint32_t>> bruteForcePairs(
+        const std::vector<Vec3>& positions, const std::vector<double>& radii, double extra);
+
+private:
+    void buildPairs(const ParticleStore& particles);
+    void applyHistories(const ParticleStore& particles, const std::vector<PairHistory>& histories);
+
+    double skin_;
+    double cellSize_ = 0.0;
+    std::uint64_t buildCount_ = 0;
+    std::vector<ParticlePair> pairs_;
+    std::vector<std::size_t> firstPairOfParticle_;  // CSR rows (pairs grouped by first)
+    std::vector<std::int64_t> cellHead_;
+    std::vector<std::int64_t> nextInCell_;
+    std::vector<std::int64_t> cellOfParticle_;
+    std::vector<PairHistory> historyBuffer_;
+};
+
+} // namespace dem
+} // namespace pneuBend

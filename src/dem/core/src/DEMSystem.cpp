@@ -1,0 +1,781 @@
+#include "pneuBendDEM/DEMSystem.hpp"
+
+#include "pneuBendDEM/ContactFormulas.hpp"
+#include "pneuBendDEM/ContactKernel.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+namespace pneuBend {
+namespace dem {
+
+void DEMSettings::validate() const
+{
+    requireFinite("gravity", gravity);
+    requirePositive("skin", skin);
+    contactModel.validate();
+    requireInRange("spatialSortInterval", spatialSortInterval, 0.0, 1e9, true, true);
+    requirePositive("overlapRatioLimit", overlapRatioLimit);
+    requirePositive("speedLimit", speedLimit);
+}
+
+std::string StateDiagnosis::summary() const
+{
+    if (healthy) return "healthy";
+    std::string text = "unhealthy:";
+    for (const std::string& problem : problems) text += "\n  " + problem;
+    return text;
+}
+
+DEMSystem::DEMSystem(DEMSettings settings) : settings_(std::move(settings)), neighbours_(settings_.skin)
+{
+    settings_.validate();
+    particles_.reserve(settings_.reserveParticles);
+    cosWallMergeAngle_ = std::cos(settings_.contactModel.wallFeatureMergeAngleDeg * pi / 180.0);
+}
+
+DEMSystem::~DEMSystem() = default;
+
+void DEMSystem::setPatchWallMaterial(int patch, int wallMaterial)
+{
+    if (patch < 0) throw InvalidParameter("patch", patch, "[0, inf)");
+    if (wallMaterial < 0 || wallMaterial >= materials_.wallMaterialCount()) {
+        throw InvalidParameter("wallMaterial", wallMaterial,
+                               "[0, " + std::to_string(materials_.wallMaterialCount()) + ")");
+    }
+    if (static_cast<std::size_t>(patch) >= patchWallMaterial_.size()) patchWallMaterial_.resize(patch + 1, 0);
+    patchWallMaterial_[static_cast<std::size_t>(patch)] = wallMaterial;
+    wallGridReach_ = 0.0;  // refresh facet materials
+}
+
+std::size_t DEMSystem::addOutlet(const Outlet& outlet)
+{
+    outlets_.push_back(outlet);
+    return outlets_.size() - 1;
+}
+
+std::size_t DEMSystem::addInjector(const InjectorSettings& settings, const InjectionRegion& region,
+                                   const SizeDistribution& sizes)
+{
+    if (settings.material < 0 || settings.material >= materials_.particleMaterialCount()) {
+        throw InvalidParameter(settings.name + ".material", settings.material,
+                               "[0, " + std::to_string(materials_.particleMaterialCount()) + ")");
+    }
+    injectors_.push_back(std::make_unique<Injector>(settings, region, sizes,
+                                                    materials_.particleMaterial(settings.material).density));
+    if (sizes.maxRadius() + settings_.skin > wallGridReach_) wallGridReach_ = 0.0;  // grid reach too small
+    return injectors_.size() - 1;
+}
+
+ParticleId DEMSystem::addParticle(const ParticleInit& init)
+{
+    if (init.material < 0 || init.material >= materials_.particleMaterialCount()) {
+        throw InvalidParameter("particle.material", init.material,
+                               "[0, " + std::to_string(materials_.particleMaterialCount()) + ")");
+    }
+    captureHistories();
+    const ParticleId id = nextId_++;
+    const std::size_t index =
+        particles_.addOwned(id, init, materials_.particleMaterial(init.material).density);
+    account_.injectedCount += 1;
+    account_.injectedMass += particles_.mass[index];
+    needsRebuild_ = true;
+    forcesValid_ = false;
+    if (init.radius + settings_.skin > wallGridReach_) wallGridReach_ = 0.0;
+    return id;
+}
+
+std::vector<ParticleId> DEMSystem::addParticles(const std::vector<ParticleInit>& inits)
+{
+    std::vector<ParticleId> ids;
+    ids.reserve(inits.size());
+    for (const ParticleInit& init : inits) ids.push_back(addParticle(init));
+    return ids;
+}
+
+void DEMSystem::setExternalForceFunctor(ExternalForceFunctor functor)
+{
+    externalForce_ = [f = std::move(functor)](ParticleStore& particles, double time) {
+        const std::size_t n = particles.ownedCount();
+        for (std::size_t i = 0; i < n; ++i) particles.externalForce[i] = f(particles, i, time);
+    };
+}
+
+void DEMSystem::resetExternalImpulse()
+{
+    std::fill(particles_.externalImpulse.begin(), particles_.externalImpulse.end(), Vec3::Zero());
+}
+
+void DEMSystem::setContactRegionClassifier(int regionCount, ContactRegionClassifier classifier)
+{
+    requireInRange("regionCount", regionCount, 1, 1e6, true, true);
+    statistics_.regions.assign(static_cast<std::size_t>(regionCount), RegionContactTotals{});
+    statistics_.steps = 0;
+    classifier_ = std::move(classifier);
+}
+
+int DEMSystem::classify(const ContactPointInfo& info) const
+{
+    return classifier_ ? classifier_(info) : 0;
+}
+
+double DEMSystem::maxParticleRadius() const
+{
+    double maxRadius = 0.0;
+    for (std::size_t i = 0; i < particles_.size(); ++i) maxRadius = std::max(maxRadius, particles_.radius[i]);
+    for (const auto& injector : injectors_) maxRadius = std::max(maxRadius, injector->sizes().maxRadius());
+    return maxRadius;
+}
+
+void DEMSystem::ensureWallGrid(double maxRadius)
+{
+    const double reach = maxRadius + settings_.skin;
+    if (walls_.facetCount() == 0) return;
+    if (wallGridReach_ > 0.0 && reach <= wallGridReach_ && walls_.hasSearchGrid()) return;
+    walls_.buildSearchGrid(reach);
+    wallGridReach_ = reach;
+    facetWallMaterial_.resize(walls_.facetCount());
+    for (std::size_t f = 0; f < walls_.facetCount(); ++f) {
+        const std::size_t patch = static_cast<std::size_t>(walls_.facet(f).patch);
+        facetWallMaterial_[f] = patch < patchWallMaterial_.size() ? patchWallMaterial_[patch] : 0;
+    }
+    needsRebuild_ = true;
+}
+
+void DEMSystem::prepare()
+{
+    if (!materials_.finalised()) materials_.finalise();
+    if (walls_.facetCount() > 0 && materials_.wallMaterialCount() == 0) {
+        throw InvalidParameter("wallMaterial", "walls are present but no wall material is defined");
+    }
+    ensureWallGrid(maxParticleRadius());
+}
+
+void DEMSystem::captureHistories()
+{
+    if (historiesCaptured_) return;
+    pendingHistories_ = neighbours_.contactHistories(particles_);
+    historiesCaptured_ = true;
+}
+
+void DEMSystem::spatialSort()
+{
+    const std::size_t n = particles_.ownedCount();
+    if (n < 2) return;
+    const double cell = 2.0 * maxParticleRadius() + settings_.skin;
+    Vec3 lower = particles_.position[0];
+    for (std::size_t i = 1; i < n; ++i) lower = lower.cwiseMin(particles_.position[i]);
+    std::vector<std::uint64_t> key(n);
+    auto spread = [](std::uint64_t v) {  // interleave 21 bits (Morton order)
+        v &= 0x1fffff;
+        v = (v | v << 32) & 0x1f00000000ffffULL;
+        v = (v | v << 16) & 0x1f0000ff0000ffULL;
+        v = (v | v << 8) & 0x100f00f00f00f00fULL;
+        v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+        v = (v | v << 2) & 0x1249249249249249ULL;
+        return v;
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3 c = (particles_.position[i] - lower) / cell;
+        key[i] = spread(static_cast<std::uint64_t>(c.x())) | spread(static_cast<std::uint64_t>(c.y())) << 1 |
+                 spread(static_cast<std::uint64_t>(c.z())) << 2;
+    }
+    std::vector<std::size_t> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&key](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+    particles_.permuteOwned(order);
+}
+
+void DEMSystem::rebuildNeighbours(bool fromReferencePositions)
+{
+    captureHistories();
+    if (!fromReferencePositions) {
+        ++rebuildCounter_;
+        if (settings_.spatialSortInterval > 0 &&
+            rebuildCounter_ % static_cast<std::uint64_t>(settings_.spatialSortInterval) == 0 &&
+            particles_.ghostCount() == 0) {
+            spatialSort();
+        }
+        std::copy(particles_.position.begin(), particles_.position.end(), particles_.referencePosition.begin());
+    }
+    neighbours_.build(particles_, pendingHistories_);
+    pendingHistories_.clear();
+    historiesCaptured_ = false;
+
+    const std::size_t n = particles_.ownedCount();
+    wallCandidateStart_.assign(n + 1, 0);
+    wallCandidates_.clear();
+    if (walls_.hasSearchGrid()) {
+        for (std::size_t i = 0; i < n; ++i) {
+            wallCandidateStart_[i] = static_cast<std::uint32_t>(wallCandidates_.size());
+            walls_.candidateFacets(particles_.referencePosition[i], particles_.radius[i] + settings_.skin,
+                                   wallCandidates_);
+        }
+        wallCandidateStart_[n] = static_cast<std::uint32_t>(wallCandidates_.size());
+    }
+    needsRebuild_ = false;
+}
+
+void DEMSystem::kick(double halfStep)
+{
+    const std::size_t n = particles_.ownedCount();
+    const Vec3 gravityKick = halfStep * settings_.gravity;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3& external = particles_.externalForce[i];
+        particles_.velocity[i] +=
+            (halfStep * particles_.inverseMass[i]) * (particles_.contactForce[i] + external) + gravityKick;
+        particles_.externalImpulse[i] += halfStep * external;
+        const double inverseInertiaStep = halfStep * particles_.inverseInertia[i];
+        Vec3 spin = particles_.angularVelocity[i] + inverseInertiaStep * particles_.contactTorque[i];
+        const double rollingTorque = particles_.rollingTorqueMagnitude[i];
+        if (rollingTorque > 0.0) {
+            // CDT torque -mu_r |Fn| R w/|w|, limited so that it can at most stop the spin.
+            const double spinRate = spin.norm();
+            const double reduction = inverseInertiaStep * rollingTorque;
+            if (reduction >= spinRate) {
+                spin.setZero();
+            } else {
+                spin *= 1.0 - reduction / spinRate;
+            }
+        }
+        particles_.angularVelocity[i] = spin;
+    }
+}
+
+double DEMSystem::drift(double dt)
+{
+    const std::size_t n = particles_.ownedCount();
+    double maxDisplacementSquared = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        particles_.position[i] += dt * particles_.velocity[i];
+        maxDisplacementSquared =
+            std::max(maxDisplacementSquared, (particles_.position[i] - particles_.referencePosition[i]).squaredNorm());
+    }
+    return maxDisplacementSquared;
+}
+
+void DEMSystem::removeParticle(std::size_t index, int outlet, const std::string& reason)
+{
+    captureHistories();
+    RemovedParticle record;
+    record.id = particles_.id[index];
+    record.position = particles_.position[index];
+    record.velocity = particles_.velocity[index];
+    record.mass = particles_.mass[index];
+    record.externalImpulse = particles_.externalImpulse[index];
+    record.outlet = outlet;
+    record.reason = reason;
+    if (outlet >= 0) {
+        outlets_[static_cast<std::size_t>(outlet)].exitedCount += 1;
+        outlets_[static_cast<std::size_t>(outlet)].exitedMass += record.mass;
+        account_.exitedCount += 1;
+        account_.exitedMass += record.mass;
+    } else {
+        account_.lostCount += 1;
+        account_.lostMass += record.mass;
+    }
+    removed_.push_back(record);
+    particles_.removeOwned(index);
+    needsRebuild_ = true;
+}
+
+void DEMSystem::removeLeavers()
+{
+    const bool checkBox = walls_.hasSearchGrid();
+    for (std::size_t i = particles_.ownedCount(); i-- > 0;) {
+        const Vec3& x = particles_.position[i];
+        int leftThrough = -1;
+        for (std::size_t o = 0; o < outlets_.size(); ++o) {
+            if (outlets_[o].hasLeft(x)) {
+                leftThrough = static_cast<int>(o);
+                break;
+            }
+        }
+        if (leftThrough >= 0) {
+            removeParticle(i, leftThrough, "outlet " + outlets_[static_cast<std::size_t>(leftThrough)].name());
+        } else if (checkBox && !walls_.insideSearchBox(x)) {
+            removeParticle(i, -1, "left wall bounding box");
+        }
+    }
+}
+
+void DEMSystem::injectParticles(double dt)
+{
+    for (auto& injectorPointer : injectors_) {
+        Injector& injector = *injectorPointer;
+        if (!injector.particleDue(time_, dt)) {
+            injector.inject(time_, dt, [](const Vec3&, double) { return false; }, createdBuffer_);
+            continue;  // only accumulates mass
+        }
+        // Particles that could touch a new particle: near the injection plane and region.
+        const InjectionRegion& region = injector.region();
+        const double reach = injector.sizes().maxRadius() + maxParticleRadius();
+        nearInjectorBuffer_.clear();
+        for (std::size_t i = 0; i < particles_.ownedCount(); ++i) {
+            const Vec3 offset = particles_.position[i] - region.centre();
+            const double normalDistance = offset.dot(region.normal());
+            if (std::abs(normalDistance) > 2.0 * reach) continue;
+            if ((offset - normalDistance * region.normal()).norm() > region.outerRadius() + reach) continue;
+            nearInjectorBuffer_.push_back(i);
+        }
+        createdBuffer_.clear();
+        const std::size_t firstNew = 0;
+        auto isFree = [&](const Vec3& centre, double radius) {
+            for (std::size_t i : nearInjectorBuffer_) {
+                const double contact = radius + particles_.radius[i];
+                if ((particles_.position[i] - centre).squaredNorm() < contact * contact) return false;
+            }
+            for (std::size_t k = firstNew; k < createdBuffer_.size(); ++k) {
+                const double contact = radius + createdBuffer_[k].radius;
+                if ((createdBuffer_[k].position - centre).squaredNorm() < contact * contact) return false;
+            }
+            if (walls_.hasSearchGrid()) {
+                if (!walls_.insideSearchBox(centre)) return false;
+                if (walls_.distanceToNearestFacet(centre, radius) < radius) return false;
+            }
+            return true;
+        };
+        injector.inject(time_, dt, isFree, createdBuffer_);
+        for (const ParticleInit& init : createdBuffer_) addParticle(init);
+        createdBuffer_.clear();
+    }
+}
+
+void DEMSystem::step(double dt)
+{
+    requirePositive("timeStep", dt);
+    prepare();
+    if (!forcesValid_) {
+        removeLeavers();
+        if (needsRebuild_) rebuildNeighbours(false);
+        if (externalForce_) externalForce_(particles_, time_);
+        computeForces(0.0, false);
+        forcesValid_ = true;
+    }
+    const double halfStep = 0.5 * dt;
+    kick(halfStep);
+    const double maxDisplacementSquared = drift(dt);
+    time_ += dt;
+    ++stepCount_;
+    removeLeavers();
+    injectParticles(dt);
+    ensureWallGrid(maxParticleRadius());
+    const double halfSkin = 0.5 * settings_.skin;
+    if (needsRebuild_ || maxDisplacementSquared > halfSkin * halfSkin) rebuildNeighbours(false);
+    if (externalForce_) externalForce_(particles_, time_);
+    computeForces(dt, settings_.recordContactStatistics);
+    kick(halfStep);
+    if (!flaggedLost_.empty()) {
+        std::sort(flaggedLost_.begin(), flaggedLost_.end());
+        flaggedLost_.erase(std::unique(flaggedLost_.begin(), flaggedLost_.end()), flaggedLost_.end());
+        for (std::size_t k = flaggedLost_.size(); k-- > 0;) removeParticle(flaggedLost_[k], -1, "penetrated wall");
+        flaggedLost_.clear();
+    }
+}
+
+void DEMSystem::run(double dt, std::size_t steps)
+{
+    for (std::size_t k = 0; k < steps; ++k) step(dt);
+}
+
+void DEMSystem::computeForces(double tangentialIncrementTime, bool record)
+{
+    const std::size_t n = particles_.size();
+    std::fill(particles_.contactForce.begin(), particles_.contactForce.end(), Vec3::Zero());
+    std::fill(particles_.contactTorque.begin(), particles_.contactTorque.end(), Vec3::Zero());
+    std::fill(particles_.rollingTorqueMagnitude.begin(), particles_.rollingTorqueMagnitude.end(), 0.0);
+    wallContactCount_.assign(particles_.ownedCount(), 0);
+    wallNormalForce_.assign(particles_.ownedCount(), 0.0);
+    (void)n;
+    elasticEnergy_ = 0.0;
+    maxOverlapRatio_ = 0.0;
+    const bool cdt = settings_.contactModel.rolling == RollingModel::constantDirectionalTorque;
+    if (record) {
+        ++statistics_.steps;
+        if (cdt) {
+            pairForces<RollingModel::constantDirectionalTorque, true>(tangentialIncrementTime);
+            wallForces<RollingModel::constantDirectionalTorque, true>(tangentialIncrementTime);
+        } else {
+            pairForces<RollingModel::none, true>(tangentialIncrementTime);
+            wallForces<RollingModel::none, true>(tangentialIncrementTime);
+        }
+    } else {
+        if (cdt) {
+            pairForces<RollingModel::constantDirectionalTorque, false>(tangentialIncrementTime);
+            wallForces<RollingModel::constantDirectionalTorque, false>(tangentialIncrementTime);
+        } else {
+            pairForces<RollingModel::none, false>(tangentialIncrementTime);
+            wallForces<RollingModel::none, false>(tangentialIncrementTime);
+        }
+    }
+}
+
+template <RollingModel rolling, bool record>
+void DEMSystem::pairForces(double tangentialIncrementTime)
+{
+    const bool clip = settings_.contactModel.clipNormalForce;
+    auto& x = particles_.position;
+    auto& v = particles_.velocity;
+    auto& w = particles_.angularVelocity;
+    auto& r = particles_.radius;
+    auto& m = particles_.mass;
+    auto& force = particles_.contactForce;
+    auto& torque = particles_.contactTorque;
+    auto& rollingTorque = particles_.rollingTorqueMagnitude;
+    double elastic = 0.0;
+    double maxRatio = maxOverlapRatio_;
+    for (ParticlePair& pair : neighbours_.pairs()) {
+        const std::size_t i = pair.first;
+        const std::size_t j = pair.second;
+        const Vec3 separation = x[i] - x[j];
+        const double distanceSquared = separation.squaredNorm();
+        const double radiusSum = r[i] + r[j];
+        if (distanceSquared >= radiusSum * radiusSum) {
+            if (pair.inContact) {
+                pair.inContact = false;
+                pair.tangentialDisplacement.setZero();
+            }
+            continue;
+        }
+        const double distance = std::sqrt(distanceSquared);
+        const Vec3 normal = separation / distance;  // from j to i
+        const double overlap = radiusSum - distance;
+        const double leverI = r[i] - 0.5 * overlap;
+        const double leverJ = r[j] - 0.5 * overlap;
+        const Vec3 relativeVelocity = v[i] - v[j] - (leverI * w[i] + leverJ * w[j]).cross(normal);
+        const double normalVelocity = relativeVelocity.dot(normal);
+        const Vec3 tangentialVelocity = relativeVelocity - normalVelocity * normal;
+        const bool onset = !pair.inContact;
+        if (onset) {
+            pair.inContact = true;
+            pair.tangentialDisplacement.setZero();
+        } else {
+            rotateIntoTangentPlane(pair.tangentialDisplacement, normal);
+        }
+        const PairParameters& parameters =
+            materials_.particleParticle(particles_.material[i], particles_.material[j]);
+        const double effectiveRadius = r[i] * r[j] / radiusSum;
+        const double effectiveMass = m[i] * m[j] / (m[i] + m[j]);
+        const ContactForce contact =
+            hertzMindlinForce(parameters, effectiveRadius, effectiveMass, overlap, normalVelocity, tangentialVelocity,
+                              pair.tangentialDisplacement, tangentialIncrementTime, clip);
+        const Vec3 totalForce = contact.normalForce * normal + contact.tangentialForce;
+        force[i] += totalForce;
+        force[j] -= totalForce;
+        const Vec3 normalCrossTangential = normal.cross(contact.tangentialForce);
+        torque[i] -= leverI * normalCrossTangential;
+        torque[j] -= leverJ * normalCrossTangential;
+        if constexpr (rolling == RollingModel::constantDirectionalTorque) {
+            const double rollingForce = parameters.rollingFriction * std::abs(contact.normalForce);
+            rollingTorque[i] += rollingForce * leverI;
+            rollingTorque[j] += rollingForce * leverJ;
+        }
+        elastic += 0.4 * contact.elasticNormalForce * overlap;
+        maxRatio = std::max(maxRatio, overlap / std::min(r[i], r[j]));
+        if constexpr (record) {
+            const Vec3 point = x[i] - leverI * normal;
+            const int region = classify({point, normal, false, -1, particles_.id[i]});
+            if (region >= 0 && static_cast<std::size_t>(region) < statistics_.regions.size()) {
+                RegionContactTotals& totals = statistics_.regions[static_cast<std::size_t>(region)];
+                ++totals.ppContacts;
+                totals.ppNormalForceSum += std::abs(contact.normalForce);
+                totals.ppTangentialForceSum += contact.tangentialForce.norm();
+                if (onset) {
+                    ++totals.ppOnsets;
+                    totals.ppOnsetSpeedSum += -normalVelocity;
+                    totals.ppOnsetSpeedMax = std::max(totals.ppOnsetSpeedMax, -normalVelocity);
+                    if (statistics_.logOnsets) {
+                        statistics_.onsets.push_back({time_, region, false, particles_.id[i], particles_.id[j],
+                                                      -normalVelocity, point});
+                    }
+                }
+            }
+        }
+    }
+    elasticEnergy_ += elastic;
+    maxOverlapRatio_ = maxRatio;
+}
+
+namespace {
+constexpr int maxWallCandidatesPerParticle = 32;
+
+struct WallCandidate {
+    Vec3 normal;
+    double overlap;
+    int facet;
+};
+
+struct WallCluster {
+    Vec3 firstNormal;
+    Vec3 weightedNormal;
+    double overlap;
+    int facet;  // of the deepest candidate
+};
+} // namespace
+
+template <RollingModel rolling, bool record>
+void DEMSystem::wallForces(double tangentialIncrementTime)
+{
+    if (wallCandidates_.empty()) {
+        // No particle near a wall: clear stale wall histories cheaply.
+        for (std::size_t i = 0; i < particles_.ownedCount(); ++i) {
+            WallContactSlot* slots = particles_.wallSlots(i);
+            for (int k = 0; k < maxWallContactsPerParticle; ++k) slots[k].active = false;
+        }
+        return;
+    }
+    const bool clip = settings_.contactModel.clipNormalForce;
+    const double cosMerge = cosWallMergeAngle_;
+    const std::size_t n = particles_.ownedCount();
+    double elastic = 0.0;
+    double maxRatio = maxOverlapRatio_;
+    WallCandidate candidates[maxWallCandidatesPerParticle];
+    WallCluster clusters[maxWallContactsPerParticle];
+    for (std::size_t i = 0; i < n; ++i) {
+        WallContactSlot* slots = particles_.wallSlots(i);
+        const std::uint32_t begin = wallCandidateStart_[i];
+        const std::uint32_t end = wallCandidateStart_[i + 1];
+        if (begin == end) {
+            for (int k = 0; k < maxWallContactsPerParticle; ++k) slots[k].active = false;
+            continue;
+        }
+        const Vec3& x = particles_.position[i];
+        const double radius = particles_.radius[i];
+        const double radiusSquared = radius * radius;
+        int candidateCount = 0;
+        bool penetrated = false;
+        for (std::uint32_t k = begin; k < end && candidateCount < maxWallCandidatesPerParticle; ++k) {
+            const int facetIndex = static_cast<int>(wallCandidates_[k]);
+            const WallFacet& facet = walls_.facet(static_cast<std::size_t>(facetIndex));
+            FacetFeature feature;
+            const Vec3 closest = closestPointOnTriangle(x, facet.vertexA, facet.vertexB, facet.vertexC, feature);
+            const Vec3 offset = x - closest;
+            const double distanceSquared = offset.squaredNorm();
+            if (distanceSquared >= radiusSquared) continue;
+            if (feature == FacetFeature::interior && offset.dot(facet.inwardNormal) < 0.0) {
+                penetrated = true;  // the centre is behind a wall face
+                break;
+            }
+            const double distance = std::sqrt(distanceSquared);
+            WallCandidate& candidate = candidates[candidateCount++];
+            candidate.normal = distance > 1e-12 * radius ? Vec3(offset / distance) : facet.inwardNormal;
+            candidate.overlap = radius - distance;
+            candidate.facet = facetIndex;
+        }
+        if (penetrated) {
+            flaggedLost_.push_back(i);
+            for (int k = 0; k < maxWallContactsPerParticle; ++k) slots[k].active = false;
+            continue;
+        }
+        // Deepest first (insertion sort; few candidates).
+        for (int a = 1; a < candidateCount; ++a) {
+            WallCandidate moving = candidates[a];
+            int b = a - 1;
+            while (b >= 0 && candidates[b].overlap < moving.overlap) {
+                candidates[b + 1] = candidates[b];
+                --b;
+            }
+            candidates[b + 1] = moving;
+        }
+        // Feature-based de-duplication: candidates whose normals are within the merge angle
+        // of a cluster's deepest normal belong to that contact (one contact on a smooth or
+        // faceted wall); the cluster keeps the deepest overlap and an overlap-weighted normal
+        // (continuous as a facet enters or leaves the contact).
+        int clusterCount = 0;
+        for (int c = 0; c < candidateCount; ++c) {
+            const WallCandidate& candidate = candidates[c];
+            bool merged = false;
+            for (int k = 0; k < clusterCount; ++k) {
+                if (candidate.normal.dot(clusters[k].firstNormal) > cosMerge) {
+                    clusters[k].weightedNormal += candidate.overlap * candidate.normal;
+                    merged = true;
+                    break;
+                }
+            }
+            if (!merged && clusterCount < maxWallContactsPerParticle) {
+                clusters[clusterCount++] = {candidate.normal, candidate.overlap * candidate.normal, candidate.overlap,
+                                            candidate.facet};
+            }
+        }
+        WallContactSlot newSlots[maxWallContactsPerParticle];
+        bool slotTaken[maxWallContactsPerParticle] = {false, false, false, false};
+        const Vec3& velocity = particles_.velocity[i];
+        const Vec3& spin = particles_.angularVelocity[i];
+        const double mass = particles_.mass[i];
+        for (int c = 0; c < clusterCount; ++c) {
+            const double weightedNorm = clusters[c].weightedNormal.norm();
+            const Vec3 normal = weightedNorm > 0.0 ? Vec3(clusters[c].weightedNormal / weightedNorm)
+                                                   : clusters[c].firstNormal;
+            const double overlap = clusters[c].overlap;
+            // Transfer the history of the previous contact with the closest normal.
+            int match = -1;
+            double bestCos = cosMerge;
+            for (int k = 0; k < maxWallContactsPerParticle; ++k) {
+                if (!slots[k].active || slotTaken[k]) continue;
+                const double cosAngle = slots[k].normal.dot(normal);
+                if (cosAngle > bestCos) {
+                    bestCos = cosAngle;
+                    match = k;
+                }
+            }
+            Vec3 tangentialDisplacement = Vec3::Zero();
+            const bool onset = match < 0;
+            if (!onset) {
+                slotTaken[match] = true;
+                tangentialDisplacement = slots[match].tangentialDisplacement;
+                rotateIntoTangentPlane(tangentialDisplacement, normal);
+            }
+            const double lever = radius - overlap;
+            const Vec3 relativeVelocity = velocity - lever * spin.cross(normal);
+            const double normalVelocity = relativeVelocity.dot(normal);
+            const Vec3 tangentialVelocity = relativeVelocity - normalVelocity * normal;
+            const WallFacet& facet = walls_.facet(static_cast<std::size_t>(clusters[c].facet));
+            const PairParameters& parameters = materials_.particleWall(
+                particles_.material[i], facetWallMaterial_[static_cast<std::size_t>(clusters[c].facet)]);
+            const ContactForce contact =
+                hertzMindlinForce(parameters, radius, mass, overlap, normalVelocity, tangentialVelocity,
+                                  tangentialDisplacement, tangentialIncrementTime, clip);
+            particles_.contactForce[i] += contact.normalForce * normal + contact.tangentialForce;
+            particles_.contactTorque[i] -= lever * normal.cross(contact.tangentialForce);
+            if constexpr (rolling == RollingModel::constantDirectionalTorque) {
+                particles_.rollingTorqueMagnitude[i] += parameters.rollingFriction * std::abs(contact.normalForce) * lever;
+            }
+            newSlots[c].normal = normal;
+            newSlots[c].tangentialDisplacement = tangentialDisplacement;
+            newSlots[c].active = true;
+            elastic += 0.4 * contact.elasticNormalForce * overlap;
+            maxRatio = std::max(maxRatio, overlap / radius);
+            wallNormalForce_[i] += std::abs(contact.normalForce);
+            if constexpr (record) {
+                const Vec3 point = x - lever * normal;
+                const int region = classify({point, normal, true, facet.patch, particles_.id[i]});
+                if (region >= 0 && static_cast<std::size_t>(region) < statistics_.regions.size()) {
+                    RegionContactTotals& totals = statistics_.regions[static_cast<std::size_t>(region)];
+                    ++totals.pwContacts;
+                    totals.pwNormalForceSum += std::abs(contact.normalForce);
+                    totals.pwTangentialForceSum += contact.tangentialForce.norm();
+                    if (onset) {
+                        ++totals.pwOnsets;
+                        totals.pwOnsetSpeedSum += -normalVelocity;
+                        totals.pwOnsetSpeedMax = std::max(totals.pwOnsetSpeedMax, -normalVelocity);
+                        if (statistics_.logOnsets) {
+                            statistics_.onsets.push_back({time_, region, true, particles_.id[i],
+                                                          static_cast<ParticleId>(facet.patch), -normalVelocity,
+                                                          point});
+                        }
+                    }
+                }
+            }
+        }
+        for (int k = 0; k < maxWallContactsPerParticle; ++k) {
+            slots[k] = k < clusterCount ? newSlots[k] : WallContactSlot{};
+        }
+        wallContactCount_[i] = static_cast<std::uint8_t>(clusterCount);
+    }
+    elasticEnergy_ += elastic;
+    maxOverlapRatio_ = maxRatio;
+}
+
+std::vector<RemovedParticle> DEMSystem::takeRemovedParticles()
+{
+    std::vector<RemovedParticle> taken;
+    taken.swap(removed_);
+    return taken;
+}
+
+MassAccount DEMSystem::massAccount() const
+{
+    MassAccount account = account_;
+    account.inDomainCount = particles_.ownedCount();
+    account.inDomainMass = 0.0;
+    for (std::size_t i = 0; i < particles_.ownedCount(); ++i) account.inDomainMass += particles_.mass[i];
+    return account;
+}
+
+double DEMSystem::kineticEnergy() const
+{
+    double energy = 0.0;
+    for (std::size_t i = 0; i < particles_.ownedCount(); ++i) {
+        energy += 0.5 * particles_.mass[i] * particles_.velocity[i].squaredNorm() +
+                  0.5 / particles_.inverseInertia[i] * particles_.angularVelocity[i].squaredNorm();
+    }
+    return energy;
+}
+
+double DEMSystem::potentialEnergy() const
+{
+    double energy = 0.0;
+    for (std::size_t i = 0; i < particles_.ownedCount(); ++i) {
+        energy -= particles_.mass[i] * settings_.gravity.dot(particles_.position[i]);
+    }
+    return energy;
+}
+
+TimeStepReport DEMSystem::checkTimeStep(double dt, double maxImpactSpeed) const
+{
+    MaterialPairTable table = materials_;
+    if (!table.finalised()) table.finalise();
+    TimeStepReport worst;
+    bool first = true;
+    auto consider = [&](double radius, int material) {
+        TimeStepReport report = dem::checkTimeStep(dt, radius, material, table, maxImpactSpeed);
+        if (first || report.rayleighRatio > worst.rayleighRatio || report.stepsPerContact < worst.stepsPerContact ||
+            report.status > worst.status) {
+            if (first || report.status >= worst.status) worst = report;
+            first = false;
+        }
+    };
+    for (std::size_t i = 0; i < particles_.ownedCount(); ++i) consider(particles_.radius[i], particles_.material[i]);
+    for (const auto& injector : injectors_) consider(injector->sizes().minRadius(), injector->settings().material);
+    if (first) throw std::logic_error("DEMSystem::checkTimeStep: no particles and no injectors");
+    return worst;
+}
+
+StateDiagnosis DEMSystem::checkState() const
+{
+    StateDiagnosis diagnosis;
+    auto problem = [&diagnosis](const std::string& text) {
+        diagnosis.healthy = false;
+        diagnosis.problems.push_back(text);
+    };
+    std::size_t nonFinite = 0;
+    double maxSpeed = 0.0;
+    ParticleId fastest = 0;
+    for (std::size_t i = 0; i < particles_.ownedCount(); ++i) {
+        if (!particles_.position[i].allFinite() || !particles_.velocity[i].allFinite() ||
+            !particles_.angularVelocity[i].allFinite()) {
+            ++nonFinite;
+            continue;
+        }
+        const double speed = particles_.velocity[i].norm();
+        if (speed > maxSpeed) {
+            maxSpeed = speed;
+            fastest = particles_.id[i];
+        }
+    }
+    if (nonFinite > 0) problem(std::to_string(nonFinite) + " particle(s) with NaN/inf position or velocity");
+    if (maxSpeed > settings_.speedLimit) {
+        problem("particle " + std::to_string(fastest) + " speed " + std::to_string(maxSpeed) +
+                " m/s exceeds speedLimit " + std::to_string(settings_.speedLimit) + " m/s (runaway energy?)");
+    }
+    if (maxOverlapRatio_ > settings_.overlapRatioLimit) {
+        problem("overlap/radius " + std::to_string(maxOverlapRatio_) + " exceeds overlapRatioLimit " +
+                std::to_string(settings_.overlapRatioLimit) + " (time step too large or stiffness too low?)");
+    }
+    if (account_.lostCount > 0) {
+        problem(std::to_string(account_.lostCount) + " particle(s) lost (penetrated a wall or left the walls' box)");
+    }
+    const MassAccount account = massAccount();
+    const double balance = account.injectedMass - account.inDomainMass - account.exitedMass - account.lostMass;
+    if (std::abs(balance) > 1e-9 * std::max(account.injectedMass, 1e-30)) {
+        problem("mass balance mismatch " + std::to_string(balance) + " kg");
+    }
+    return diagnosis;
+}
+
+} // namespace dem
+} // namespace pneuBend

@@ -1,0 +1,185 @@
+#include "pneuBendDEM/NeighbourList.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pneuBend {
+namespace dem {
+
+namespace {
+constexpr std::int64_t maxCells = 16'000'000;  // cap of the dense cell array
+}
+
+NeighbourList::NeighbourList(double skin) : skin_(skin)
+{
+    requirePositive("neighbourList.skin", skin);
+}
+
+void NeighbourList::setSkin(double skin)
+{
+    requirePositive("neighbourList.skin", skin);
+    skin_ = skin;
+}
+
+std::vector<PairHistory> NeighbourList::contactHistories(const ParticleStore& particles) const
+{
+    std::vector<PairHistory> histories;
+    for (const ParticlePair& pair : pairs_) {
+        if (pair.inContact) {
+            histories.push_back({particles.id[pair.first], particles.id[pair.second], pair.tangentialDisplacement});
+        }
+    }
+    return histories;
+}
+
+void NeighbourList::build(const ParticleStore& particles)
+{
+    historyBuffer_.clear();
+    for (const ParticlePair& pair : pairs_) {
+        if (pair.inContact && pair.first < particles.size() && pair.second < particles.size()) {
+            // Indices are those of the previous build; the caller guarantees that the ids at
+            // those indices are unchanged or that removed/moved particles are handled via ids
+            // captured before the change (see DEMSystem::captureHistories).
+            historyBuffer_.push_back({particles.id[pair.first], particles.id[pair.second], pair.tangentialDisplacement});
+        }
+    }
+    const std::vector<PairHistory> histories = historyBuffer_;
+    build(particles, histories);
+}
+
+void NeighbourList::build(const ParticleStore& particles, const std::vector<PairHistory>& histories)
+{
+    buildPairs(particles);
+    applyHistories(particles, histories);
+    ++buildCount_;
+}
+
+void NeighbourList::buildPairs(const ParticleStore& particles)
+{
+    const std::size_t n = particles.size();
+    pairs_.clear();
+    firstPairOfParticle_.assign(n + 1, 0);
+    cellOfParticle_.resize(n);
+    if (n == 0) {
+        return;
+    }
+    const std::vector<Vec3>& x = particles.referencePosition;
+    Vec3 lower = x[0];
+    Vec3 upper = x[0];
+    double maxRadius = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        lower = lower.cwiseMin(x[i]);
+        upper = upper.cwiseMax(x[i]);
+        maxRadius = std::max(maxRadius, particles.radius[i]);
+    }
+    double cellSize = 2.0 * maxRadius + skin_;
+    Eigen::Array3d extent = (upper - lower).array();
+    std::int64_t nx = 0, ny = 0, nz = 0;
+    for (;;) {
+        nx = static_cast<std::int64_t>(extent.x() / cellSize) + 1;
+        ny = static_cast<std::int64_t>(extent.y() / cellSize) + 1;
+        nz = static_cast<std::int64_t>(extent.z() / cellSize) + 1;
+        if (nx * ny * nz <= maxCells) {
+            break;
+        }
+        cellSize *= 1.5;
+    }
+    cellSize_ = cellSize;
+    const std::int64_t cellCount = nx * ny * nz;
+    if (static_cast<std::int64_t>(cellHead_.size()) < cellCount) {
+        cellHead_.assign(static_cast<std::size_t>(cellCount), -1);
+    }
+    nextInCell_.resize(n);
+    const double inverseCell = 1.0 / cellSize;
+    auto cellCoordinate = [&](double value, double origin, std::int64_t cells) {
+        std::int64_t c = static_cast<std::int64_t>((value - origin) * inverseCell);
+        return std::min(std::max<std::int64_t>(c, 0), cells - 1);
+    };
+    // Insert in reverse so that each cell's list runs in increasing particle index.
+    for (std::size_t k = n; k-- > 0;) {
+        const std::int64_t cx = cellCoordinate(x[k].x(), lower.x(), nx);
+        const std::int64_t cy = cellCoordinate(x[k].y(), lower.y(), ny);
+        const std::int64_t cz = cellCoordinate(x[k].z(), lower.z(), nz);
+        const std::int64_t cell = (cz * ny + cy) * nx + cx;
+        cellOfParticle_[k] = cell;
+        nextInCell_[k] = cellHead_[static_cast<std::size_t>(cell)];
+        cellHead_[static_cast<std::size_t>(cell)] = static_cast<std::int64_t>(k);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        firstPairOfParticle_[i] = pairs_.size();
+        const std::int64_t cell = cellOfParticle_[i];
+        const std::int64_t cx = cell % nx;
+        const std::int64_t cy = (cell / nx) % ny;
+        const std::int64_t cz = cell / (nx * ny);
+        const double reachI = particles.radius[i] + skin_;
+        for (std::int64_t dz = -1; dz <= 1; ++dz) {
+            const std::int64_t z = cz + dz;
+            if (z < 0 || z >= nz) continue;
+            for (std::int64_t dy = -1; dy <= 1; ++dy) {
+                const std::int64_t y = cy + dy;
+                if (y < 0 || y >= ny) continue;
+                for (std::int64_t dx = -1; dx <= 1; ++dx) {
+                    const std::int64_t xCell = cx + dx;
+                    if (xCell < 0 || xCell >= nx) continue;
+                    for (std::int64_t j = cellHead_[static_cast<std::size_t>((z * ny + y) * nx + xCell)]; j >= 0;
+                         j = nextInCell_[static_cast<std::size_t>(j)]) {
+                        if (static_cast<std::size_t>(j) <= i) continue;
+                        const double reach = reachI + particles.radius[static_cast<std::size_t>(j)];
+                        if ((x[i] - x[static_cast<std::size_t>(j)]).squaredNorm() < reach * reach) {
+                            ParticlePair pair;
+                            pair.first = static_cast<std::uint32_t>(i);
+                            pair.second = static_cast<std::uint32_t>(j);
+                            pairs_.push_back(pair);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    firstPairOfParticle_[n] = pairs_.size();
+    for (std::size_t k = 0; k < n; ++k) {
+        cellHead_[static_cast<std::size_t>(cellOfParticle_[k])] = -1;
+    }
+}
+
+void NeighbourList::applyHistories(const ParticleStore& particles, const std::vector<PairHistory>& histories)
+{
+    for (const PairHistory& history : histories) {
+        const std::int64_t a = particles.indexOf(history.firstId);
+        const std::int64_t b = particles.indexOf(history.secondId);
+        if (a == noIndex || b == noIndex) {
+            continue;  // a partner was removed
+        }
+        const std::size_t first = static_cast<std::size_t>(std::min(a, b));
+        const std::size_t second = static_cast<std::size_t>(std::max(a, b));
+        for (std::size_t k = firstPairOfParticle_[first]; k < firstPairOfParticle_[first + 1]; ++k) {
+            if (pairs_[k].second == second) {
+                pairs_[k].inContact = true;
+                // The history is a vector, independent of the pair's orientation only up to
+                // sign: it is stored for the force on `first` (normal from second to first).
+                pairs_[k].tangentialDisplacement =
+                    (static_cast<std::size_t>(a) == first) ? history.tangentialDisplacement
+                                                           : Vec3(-history.tangentialDisplacement);
+                break;
+            }
+        }
+    }
+}
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> NeighbourList::bruteForcePairs(
+    const std::vector<Vec3>& positions, const std::vector<double>& radii, double extra)
+{
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> result;
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+        for (std::size_t j = i + 1; j < positions.size(); ++j) {
+            const double reach = radii[i] + radii[j] + extra;
+            if ((positions[i] - positions[j]).squaredNorm() < reach * reach) {
+                result.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
+            }
+        }
+    }
+    return result;
+}
+
+} // namespace dem
+} // namespace pneuBend
