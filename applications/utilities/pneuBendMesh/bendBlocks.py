@@ -46,22 +46,25 @@ class Station(object):
         self.perpendicular = perpendicular
 
     def pos(self, u, w):
+        return np.array(self.posTuple(u, w))
+
+    def posTuple(self, u, w):
         g = self.g
         k, v = self.kind, self.value
         if k == "hx":                       # plane x = v of the horizontal pipe
-            return np.array([v, u, w])
+            return (v, u, w)
         if k == "bend":                     # bend angle v (rad)
             R = g.R
-            return np.array([R * math.sin(v) - u * math.sin(v),
-                             R - R * math.cos(v) + u * math.cos(v), w])
+            return (R * math.sin(v) - u * math.sin(v),
+                    R - R * math.cos(v) + u * math.cos(v), w)
         if k == "vy":                       # plane y = v of the vertical pipe
-            return np.array([g.R - u, v, w])
+            return (g.R - u, v, w)
         if k == "mh":                       # mitre, horizontal side, t = tan(alpha)
             Lc = g.Lc
-            return np.array([-Lc + v * (Lc - u), u, w])
+            return (-Lc + v * (Lc - u), u, w)
         if k == "mv":                       # mitre, vertical side, c = cot(alpha)
             Lc = g.Lc
-            return np.array([-u, Lc - (Lc - u) * v, w])
+            return (-u, Lc - (Lc - u) * v, w)
         raise ValueError(k)
 
     def centre(self):
@@ -183,14 +186,16 @@ def equalChordPoints(P, t0, t1, n):
     if n == 1:
         return [t0, t1]
 
+    dist = math.dist
+
     def nextParam(t, c):
         p = P(t)
         lo, hi = t, t1
-        if np.linalg.norm(P(hi) - p) < c:
+        if dist(P(hi), p) < c:
             return None
-        for _ in range(80):
+        for _ in range(52):
             mid = 0.5 * (lo + hi)
-            if np.linalg.norm(P(mid) - p) < c:
+            if dist(P(mid), p) < c:
                 lo = mid
             else:
                 hi = mid
@@ -205,11 +210,11 @@ def equalChordPoints(P, t0, t1, n):
             ts.append(t)
         return ts
 
-    clo, chi = 0.0, np.linalg.norm(P(t1) - P(t0))
-    for _ in range(80):
+    clo, chi = 0.0, dist(P(t1), P(t0))
+    for _ in range(52):
         c = 0.5 * (clo + chi)
         ts = march(c)
-        if ts is None or np.linalg.norm(P(t1) - P(ts[-1])) < c:
+        if ts is None or dist(P(t1), P(ts[-1])) < c:
             chi = c
         else:
             clo = c
@@ -261,8 +266,11 @@ class BlockStructure(object):
 
                     def P(t, s=s, r=r):
                         return s.pos(r * math.cos(t), r * math.sin(t))
+
+                    def Pt(t, s=s, r=r):
+                        return s.posTuple(r * math.cos(t), r * math.sin(t))
                     p0 = PHI0[i]
-                    ts = equalChordPoints(P, p0, p0 + math.pi / 2, nc)
+                    ts = equalChordPoints(Pt, p0, p0 + math.pi / 2, nc)
                     dense = [P(t) for t in
                              np.linspace(p0, p0 + math.pi / 2, max(33, 4 * nc + 1))]
                     self.edges[(W0, W1)] = dict(kind="poly",

@@ -186,10 +186,10 @@ DEFAULTS = {
     "nCore": (8, "cells along each side of the square O-grid core "
                  "(= cells per quarter of the circumference)"),
     "nRing": (6, "radial cells in the O-grid ring (core to wall)"),
-    "firstCellHeight": (1.0e-3, "wall-normal height of the first cell at the "
+    "firstCellHeight": (1.5e-3, "wall-normal height of the first cell at the "
                                 "wall [m] (mid-side of the ring blocks)"),
-    "axialCellSizeByD": (0.27, "axial cell length / D in the straight pipes"),
-    "bendCellSizeByD": (0.27, "cell length / D along the bend centre line "
+    "axialCellSizeByD": (0.28, "axial cell length / D in the straight pipes"),
+    "bendCellSizeByD": (0.16, "cell length / D along the bend centre line "
                               "(and in the mitre corner region)"),
     "coreRatio": (0.6, "radius of the core square's corners / r"),
     "coreCurvature": (0.5, "bulge of the core sides: 0 straight, 1 on the "

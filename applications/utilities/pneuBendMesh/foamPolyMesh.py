@@ -75,3 +75,45 @@ def patchPoints(meshDir, patch, points=None, faces=None, boundary=None):
     ids = np.unique(np.concatenate(
         faces[b["startFace"]:b["startFace"] + b["nFaces"]]))
     return points[ids]
+
+
+def readLabelList(meshDir, name):
+    t = _body(os.path.join(meshDir, name))
+    a = np.array(t.replace("(", " ").replace(")", " ").split(), dtype=np.int64)
+    return a[1:1 + int(a[0])]
+
+
+def readCellZones(meshDir):
+    """{name: cell labels}"""
+    p = os.path.join(meshDir, "cellZones")
+    if not os.path.exists(p):
+        return {}
+    t = _body(p)
+    out = {}
+    for m in re.finditer(r"(\w+)\s*\{\s*type\s+cellZone\s*;\s*cellLabels\s+"
+                         r"List<label>\s*(\d+)\s*\(([^()]*)\)", t):
+        n = int(m.group(2))
+        lab = np.array(m.group(3).split(), dtype=np.int64)
+        if len(lab) != n:
+            raise RuntimeError("cellZones: cannot parse zone %s" % m.group(1))
+        out[m.group(1)] = lab
+    return out
+
+
+def cellCentres(meshDir, points=None, faces=None):
+    """Approximate cell centres: mean of the cell's face centres."""
+    if points is None:
+        points = readPoints(meshDir)
+    if faces is None:
+        faces = readFaces(meshDir)
+    own = readLabelList(meshDir, "owner")
+    nei = readLabelList(meshDir, "neighbour")
+    nCells = int(max(own.max(), nei.max() if len(nei) else 0)) + 1
+    fc = np.array([points[f].mean(axis=0) for f in faces])
+    s = np.zeros((nCells, 3))
+    cnt = np.zeros(nCells)
+    np.add.at(s, own, fc[:len(own)])
+    np.add.at(cnt, own, 1)
+    np.add.at(s, nei, fc[:len(nei)])
+    np.add.at(cnt, nei, 1)
+    return s / cnt[:, None]
