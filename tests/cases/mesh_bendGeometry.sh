@@ -7,7 +7,7 @@
 # the exit plane, x/D = 0 / 0.5 / 1 at the inner wall / axis / outer wall of
 # the vertical pipe, and wallDeviation = 0 on analytic wall points of the
 # cylinders, torus and mitre ellipse but not off them (for R/D = 0, 1, 1.5, 3).
-set -e
+set -e -o pipefail
 top=${PNEUBEND_DIR:?}
 /usr/bin/python3 - "$top" <<'PY'
 import math, sys

@@ -6,7 +6,7 @@
 # checkMesh "Mesh OK.", all-hex, right patches and types, non-empty
 # bendLower/bendUpper on their side of the 45 deg plane, and every wall point
 # on the cylinders/torus (mitre: the two cylinders) within 1e-6 D.
-set -e
+set -e -o pipefail
 top=${PNEUBEND_DIR:?}
 tool=$top/applications/utilities/pneuBendMesh/pneuBendMesh
 fail() { echo "FAIL: $*"; exit 1; }

@@ -10,7 +10,7 @@
 # min/max cell volumes as blockMesh from the same parameters (within 1e-6
 # relative for R/D > 0; 1e-2 for the mitre, whose tilted core edges blockMesh
 # interpolates on polyLines and gmsh on splines).
-set -e
+set -e -o pipefail
 top=${PNEUBEND_DIR:?}
 tool=$top/applications/utilities/pneuBendMesh/pneuBendMesh
 fail() { echo "FAIL: $*"; exit 1; }

@@ -8,7 +8,7 @@
 # bendLower/bendUpper non-empty and on their side of the 45 deg plane, every
 # wall point on the pipe's cylinders/torus within 1e-6 D; the base case
 # (R/D = 1, full density) has about 30,000 cells (27,000..33,000).
-set -e
+set -e -o pipefail
 top=${PNEUBEND_DIR:?}
 tool=$top/applications/utilities/pneuBendMesh/pneuBendMesh
 fail() { echo "FAIL: $*"; exit 1; }
