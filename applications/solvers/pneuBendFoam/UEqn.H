@@ -1,6 +1,9 @@
-// Gas momentum: the body forces (gravity, particle source) are reconstructed
-// from their face fluxes, so that they balance the pressure gradient
-// exactly where the pressure equation makes them do so.
+// Gas momentum.  The particles' body force enters as the cell
+// reconstruction of its face flux, the same flux that the pressure equation
+// balances, so that a force held by a pressure gradient moves no gas and
+// gives no checkerboard pressure.  The pressure gradient itself is the
+// Gauss gradient, as in pimpleFoam (reconstructing snGrad(p) instead made
+// k-epsilon on the O-grid pipe diverge).
 
 tmp<fvVectorMatrix> tUEqn
 (
@@ -21,10 +24,7 @@ if (pimple.momentumPredictor())
     (
         UEqn
      ==
-        fvc::reconstruct
-        (
-            phiBodyForces - fvc::snGrad(p)*mesh.magSf()
-        )
+        fvc::reconstruct(phiBodyForces) - fvc::grad(p_rgh)
     );
 
     fvOptions.correct(U);

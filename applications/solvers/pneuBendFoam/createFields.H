@@ -1,9 +1,10 @@
-Info<< "Reading field p (kinematic pressure)\n" << endl;
-volScalarField p
+Info<< "Reading field p_rgh (kinematic pressure less the hydrostatic head)\n"
+    << endl;
+volScalarField p_rgh
 (
     IOobject
     (
-        "p",
+        "p_rgh",
         runTime.timeName(),
         mesh,
         IOobject::MUST_READ,
@@ -30,8 +31,8 @@ volVectorField U
 
 label pRefCell = 0;
 scalar pRefValue = 0.0;
-setRefCell(p, pimple.dict(), pRefCell, pRefValue);
-mesh.setFluxRequired(p.name());
+setRefCell(p_rgh, pimple.dict(), pRefCell, pRefValue);
+mesh.setFluxRequired(p_rgh.name());
 
 singlePhaseTransportModel laminarTransport(U, phi);
 
@@ -56,6 +57,22 @@ autoPtr<incompressible::turbulenceModel> turbulence
 );
 
 #include "readGravitationalAcceleration.H"
+#include "readhRef.H"
+#include "gh.H"
+
+// Kinematic pressure with the hydrostatic head, p = p_rgh + g.(x - hRef)
+volScalarField p
+(
+    IOobject
+    (
+        "p",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    p_rgh + gh
+);
 
 // Momentum source of the particles on the gas per unit volume [N/m^3]
 // (S in the equations above; zero without a cloud)
@@ -73,8 +90,8 @@ volVectorField particleMomentumSource
     dimensionedVector(dimForce/dimVolume, Zero)
 );
 
-// Face flux of the body forces per unit mass, g - S/rho, for the pressure
-// equation (updated each time step in bodyForceFlux.H)
+// Face flux of the particles' body force per unit mass, -S/rho, for the
+// pressure equation (updated each time step in bodyForceFlux.H)
 surfaceScalarField phiBodyForces
 (
     IOobject
@@ -83,7 +100,7 @@ surfaceScalarField phiBodyForces
         runTime.timeName(),
         mesh
     ),
-    (g & mesh.Sf())
+    -fvc::flux(particleMomentumSource/rhoGas)
 );
 
 #include "createMRF.H"

@@ -1,6 +1,6 @@
 volScalarField rAU(1.0/UEqn.A());
 surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
-volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
+volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p_rgh));
 
 if (pimple.nCorrPISO() <= 1)
 {
@@ -17,35 +17,37 @@ surfaceScalarField phiHbyA
   + phiForces
 );
 
-if (p.needReference())
+if (p_rgh.needReference())
 {
-    adjustPhi(phiHbyA, U, p);
+    adjustPhi(phiHbyA, U, p_rgh);
 }
 
 // Update the fixedFluxPressure conditions for flux consistency
-constrainPressure(p, U, phiHbyA, rAUf);
+constrainPressure(p_rgh, U, phiHbyA, rAUf);
 
 while (pimple.correctNonOrthogonal())
 {
     fvScalarMatrix pEqn
     (
-        fvm::laplacian(rAUf, p) == fvc::div(phiHbyA)
+        fvm::laplacian(rAUf, p_rgh) == fvc::div(phiHbyA)
     );
 
     pEqn.setReference(pRefCell, pRefValue);
 
-    pEqn.solve(mesh.solver(p.select(pimple.finalInnerIter())));
+    pEqn.solve(mesh.solver(p_rgh.select(pimple.finalInnerIter())));
 
     if (pimple.finalNonOrthogonalIter())
     {
         phi = phiHbyA - pEqn.flux();
 
-        p.relax();
+        p_rgh.relax();
 
-        U = HbyA + rAU*fvc::reconstruct((phiForces - pEqn.flux())/rAUf);
+        U = HbyA + rAU*(fvc::reconstruct(phiBodyForces) - fvc::grad(p_rgh));
         U.correctBoundaryConditions();
         fvOptions.correct(U);
     }
 }
 
 #include "continuityErrs.H"
+
+p = p_rgh + gh;

@@ -23,10 +23,14 @@ Description
     included), g gravity from constant/g and S the particles' momentum
     source per unit volume [N/m^3] (the drag impulse of the particles in a
     cell over the gas step, divided by the step and the cell volume).
-    Gravity and the particle source enter the pressure equation as face
-    fluxes (as body forces are treated in OpenFOAM's buoyant and DPM
-    solvers), so that a force balanced by a pressure gradient gives no
-    spurious velocity and no checkerboard pressure.
+    With one gas density gravity is balanced exactly by the hydrostatic
+    head: the solver solves for p_rgh = p - g.(x - hRef) (hRef from
+    constant/hRef, optional, default 0: the cases set it to the outlet
+    height so that p = p_rgh = 0 there) and writes p = p_rgh + g.(x - hRef).
+    The particle source enters the pressure equation as a face flux (as
+    body forces are treated in OpenFOAM's buoyant and DPM solvers), so that
+    a force balanced by a pressure gradient gives no spurious velocity and
+    no checkerboard pressure.
 
     PIMPLE pressure-velocity coupling; turbulence from
     constant/turbulenceProperties (the base cases use standard k-epsilon
