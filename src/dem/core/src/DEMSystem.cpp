@@ -507,6 +507,7 @@ struct WallCandidate {
     Vec3 normal;
     double overlap;
     int facet;
+    bool faceInterior;  // closest point inside the facet (a face contact, not edge/vertex)
 };
 
 struct WallCluster {
@@ -565,6 +566,7 @@ void DEMSystem::wallForces(double tangentialIncrementTime)
             candidate.normal = distance > 1e-12 * radius ? Vec3(offset / distance) : facet.inwardNormal;
             candidate.overlap = radius - distance;
             candidate.facet = facetIndex;
+            candidate.faceInterior = feature == FacetFeature::interior;
         }
         if (penetrated) {
             flaggedLost_.push_back(i);
@@ -582,23 +584,29 @@ void DEMSystem::wallForces(double tangentialIncrementTime)
             candidates[b + 1] = moving;
         }
         // Feature-based de-duplication: candidates whose normals are within the merge angle
-        // of a cluster's deepest normal belong to that contact (one contact on a smooth or
-        // faceted wall); the cluster keeps the deepest overlap and an overlap-weighted normal
-        // (continuous as a facet enters or leaves the contact).
+        // of a cluster's deepest normal belong to that contact (ONE contact on a smooth or
+        // faceted wall). The cluster keeps the deepest overlap; its normal is the
+        // overlap-weighted mean of the FACE (interior) contacts of the cluster - continuous
+        // as a neighbouring facet of a faceted curved wall enters or leaves the contact -
+        // and edge/vertex candidates only count when the cluster has no face contact (a
+        // convex edge or corner): an edge/vertex of a facet next to a touched face is the
+        // same contact seen from the neighbouring facet (LIGGGHTS / Hu et al. 2013 rule).
         int clusterCount = 0;
         for (int c = 0; c < candidateCount; ++c) {
             const WallCandidate& candidate = candidates[c];
             bool merged = false;
             for (int k = 0; k < clusterCount; ++k) {
                 if (candidate.normal.dot(clusters[k].firstNormal) > cosMerge) {
-                    clusters[k].weightedNormal += candidate.overlap * candidate.normal;
+                    if (candidate.faceInterior) clusters[k].weightedNormal += candidate.overlap * candidate.normal;
                     merged = true;
                     break;
                 }
             }
             if (!merged && clusterCount < maxWallContactsPerParticle) {
-                clusters[clusterCount++] = {candidate.normal, candidate.overlap * candidate.normal, candidate.overlap,
-                                            candidate.facet};
+                clusters[clusterCount++] = {candidate.normal,
+                                            candidate.faceInterior ? Vec3(candidate.overlap * candidate.normal)
+                                                                   : Vec3(Vec3::Zero()),
+                                            candidate.overlap, candidate.facet};
             }
         }
         WallContactSlot newSlots[maxWallContactsPerParticle];

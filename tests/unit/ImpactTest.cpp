@@ -1,0 +1,249 @@
+// Binary impacts against Hertz theory and rigid-body impact theory.
+
+#include "TestHelpers.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iostream>
+
+using namespace demTest;
+
+namespace {
+
+constexpr double radius = 1.4e-3;
+
+struct ImpactResult {
+    double contactDuration = 0.0;
+    double peakOverlap = 0.0;
+    double peakForce = 0.0;
+    Vec3 velocityAfter = Vec3::Zero();
+    Vec3 angularVelocityAfter = Vec3::Zero();
+};
+
+// Two equal spheres approaching head-on along x with relative speed `speed`.
+ImpactResult particleParticleImpact(double speed, const InteractionProperties& properties, bool clip, double dt)
+{
+    DEMSettings settings = settingsWithGravity(Vec3::Zero());
+    settings.contactModel.clipNormalForce = clip;
+    DEMSystem dem(settings);
+    setMaterials(dem, properties, properties);
+    ParticleInit a, b;
+    a.radius = b.radius = radius;
+    a.position = Vec3(-radius - 1e-6, 0, 0);
+    b.position = Vec3(radius + 1e-6, 0, 0);
+    a.velocity = Vec3(0.5 * speed, 0, 0);
+    b.velocity = Vec3(-0.5 * speed, 0, 0);
+    dem.addParticle(a);
+    dem.addParticle(b);
+    ImpactResult result;
+    bool touched = false;
+    for (int k = 0; k < 10'000'000; ++k) {
+        dem.step(dt);
+        const ParticleStore& p = dem.particles();
+        const std::size_t ia = static_cast<std::size_t>(p.indexOf(0));
+        const std::size_t ib = static_cast<std::size_t>(p.indexOf(1));
+        const double overlap = 2.0 * radius - (p.position[ia] - p.position[ib]).norm();
+        if (overlap > 0.0) {
+            touched = true;
+            result.contactDuration += dt;
+            result.peakOverlap = std::max(result.peakOverlap, overlap);
+            result.peakForce = std::max(result.peakForce, p.contactForce[ia].norm());
+        } else if (touched) {
+            result.velocityAfter = p.velocity[ia] - p.velocity[ib];
+            break;
+        }
+    }
+    return result;
+}
+
+// A sphere hitting a plane wall y = 0 with velocity (vt, -vn, 0).
+ImpactResult particleWallImpact(double normalSpeed, double tangentialSpeed, const InteractionProperties& properties,
+                                bool clip, double dt)
+{
+    DEMSettings settings = settingsWithGravity(Vec3::Zero());
+    settings.contactModel.clipNormalForce = clip;
+    DEMSystem dem(settings);
+    setMaterials(dem, properties, properties);
+    addSurface(dem, planeSurface(Vec3(-0.05, 0, -0.05), Vec3(0.1, 0, 0), Vec3(0, 0, 0.1), 4, 4, Vec3::UnitY()));
+    ParticleInit a;
+    a.radius = radius;
+    a.position = Vec3(0, radius + 1e-6, 0);
+    a.velocity = Vec3(tangentialSpeed, -normalSpeed, 0);
+    dem.addParticle(a);
+    ImpactResult result;
+    bool touched = false;
+    for (int k = 0; k < 10'000'000; ++k) {
+        dem.step(dt);
+        const ParticleStore& p = dem.particles();
+        const double overlap = radius - p.position[0].y();
+        if (overlap > 0.0) {
+            touched = true;
+            result.contactDuration += dt;
+            result.peakOverlap = std::max(result.peakOverlap, overlap);
+            result.peakForce = std::max(result.peakForce, p.contactForce[0].norm());
+        } else if (touched) {
+            result.velocityAfter = p.velocity[0];
+            result.angularVelocityAfter = p.angularVelocity[0];
+            break;
+        }
+    }
+    return result;
+}
+
+} // namespace
+
+// Elastic head-on impact, 1 m/s, dt = 1e-7 s (about 1400 steps per contact).
+// Tolerance 0.5 %: the duration is resolved to dt/t_c = 0.07 %, the peak overlap/force
+// sampled at steps to O((dt/t_c)^2); 0.5 % leaves room for the contact onset/offset
+// quantisation. The constant of the contact time is 2.868 (Johnson eq. 11.24, equal to
+// 2.94 delta_max / v); the value 3.21 in the issue does not hold for E* defined with
+// (1 - nu^2)/E and is not used - the simulation confirms 2.87.
+TEST(HertzImpact, ParticleParticleMatchesHertzTheory)
+{
+    const double speed = 1.0, dt = 1e-7;
+    const ImpactResult result = particleParticleImpact(speed, interaction(1.0, 0.0, 0.0), true, dt);
+    const double m = baseMass(radius);
+    const double effectiveMass = 0.5 * m, effectiveRadius = 0.5 * radius;
+    const double effectiveModulus = particleEffectiveModulus();
+    const double peakOverlap = formulas::hertzPeakOverlap(effectiveMass, effectiveRadius, effectiveModulus, speed);
+    const double peakForce = formulas::hertzForce(effectiveRadius, effectiveModulus, peakOverlap);
+    const double contactTime = formulas::hertzContactTime(effectiveMass, effectiveRadius, effectiveModulus, speed);
+    const double scale = std::pow(effectiveMass * effectiveMass /
+                                      (effectiveRadius * effectiveModulus * effectiveModulus * speed), 0.2);
+    std::cout << "pp: t_c sim " << result.contactDuration << " theory " << contactTime << " (constant "
+              << result.contactDuration / scale << "), delta_max sim " << result.peakOverlap << " theory "
+              << peakOverlap << ", F_max sim " << result.peakForce << " theory " << peakForce << "\n";
+    EXPECT_NEAR(result.contactDuration / contactTime, 1.0, 5e-3);
+    EXPECT_NEAR(result.peakOverlap / peakOverlap, 1.0, 5e-3);
+    EXPECT_NEAR(result.peakForce / peakForce, 1.0, 5e-3);
+    // Elastic: the relative velocity reverses with |e| = 1 (Verlet, tolerance 1e-4).
+    EXPECT_NEAR(result.velocityAfter.x() / -speed, -1.0 * -1.0, 1e-4);
+}
+
+TEST(HertzImpact, ParticleWallMatchesHertzTheory)
+{
+    const double speed = 1.0, dt = 1e-7;
+    const ImpactResult result = particleWallImpact(speed, 0.0, interaction(1.0, 0.0, 0.0), true, dt);
+    const double m = baseMass(radius);
+    const double effectiveModulus = wallEffectiveModulus();
+    const double peakOverlap = formulas::hertzPeakOverlap(m, radius, effectiveModulus, speed);
+    const double peakForce = formulas::hertzForce(radius, effectiveModulus, peakOverlap);
+    const double contactTime = formulas::hertzContactTime(m, radius, effectiveModulus, speed);
+    std::cout << "pw: t_c sim " << result.contactDuration << " theory " << contactTime << ", delta_max sim "
+              << result.peakOverlap << " theory " << peakOverlap << ", F_max sim " << result.peakForce
+              << " theory " << peakForce << "\n";
+    EXPECT_NEAR(result.contactDuration / contactTime, 1.0, 5e-3);
+    EXPECT_NEAR(result.peakOverlap / peakOverlap, 1.0, 5e-3);
+    EXPECT_NEAR(result.peakForce / peakForce, 1.0, 5e-3);
+    EXPECT_NEAR(result.velocityAfter.y() / speed, 1.0, 1e-4);
+}
+
+// The reference case: a 10 m/s particle-particle impact reaches about 22 % of the radius
+// overlap and the time step check accepts dt = 1e-6 s (the guards must not refuse it).
+TEST(HertzImpact, ReferenceCaseTenMetresPerSecondIsAccepted)
+{
+    const ImpactResult result = particleParticleImpact(10.0, baseCase::particleParticle(), true, 1e-6);
+    const double ratio = result.peakOverlap / radius;
+    std::cout << "10 m/s pp: peak overlap / R = " << ratio << "\n";
+    EXPECT_GT(ratio, 0.15);
+    EXPECT_LT(ratio, 0.30);
+    DEMSystem dem(settingsWithGravity(Vec3::Zero()));
+    setMaterials(dem, baseCase::particleParticle(), baseCase::particleWall());
+    ParticleInit p;
+    p.radius = 1.15e-3;
+    dem.addParticle(p);
+    const TimeStepReport report = dem.checkTimeStep(1e-6, 10.0);
+    std::cout << report.message << "\n";
+    EXPECT_EQ(report.status, TimeStepReport::Status::ok);
+    EXPECT_LT(report.rayleighRatio, 0.05);
+    EXPECT_GT(report.stepsPerContact, 50.0);
+    EXPECT_EQ(dem.checkTimeStep(2e-5, 10.0).status, TimeStepReport::Status::error);
+}
+
+// Achieved restitution vs input e over [0.1, 0.9] (impact 1 m/s, dt = 1e-7 s; the model's
+// e is velocity independent). The curve is written to restitution_curve.txt.
+// Findings (documented in ContactModel.hpp): the beta formula maps the linear-spring
+// dashpot; on the Hertz spring with damping ~ delta^(1/4) the achieved e is not the
+// input exactly. Unclipped (attraction allowed at the end): |e_achieved - e| <= 0.03.
+// Clipped (no attraction, the default): the contact ends when the net force reaches
+// zero, before the overlap does, and e_achieved is HIGHER than the input: measured
+// 0.1 -> 0.253, 0.2 -> 0.325, 0.4 -> 0.472, 0.6 -> 0.632, 0.9 -> 0.902. Tolerance:
+// 0 <= e_achieved - e <= 0.16, and monotone in e.
+TEST(Restitution, AchievedAgainstInputCurve)
+{
+    std::ofstream curve("restitution_curve.txt");
+    curve << "# e_input e_pp_clipped e_pp_unclipped e_pw_clipped e_pw_unclipped\n";
+    double previousClipped = 0.0;
+    for (int k = 1; k <= 9; ++k) {
+        const double e = 0.1 * k;
+        const InteractionProperties properties = interaction(e, 0.0, 0.0);
+        const double ppClipped = -particleParticleImpact(1.0, properties, true, 1e-7).velocityAfter.x();
+        const double ppUnclipped = -particleParticleImpact(1.0, properties, false, 1e-7).velocityAfter.x();
+        const double pwClipped = particleWallImpact(1.0, 0.0, properties, true, 1e-7).velocityAfter.y();
+        const double pwUnclipped = particleWallImpact(1.0, 0.0, properties, false, 1e-7).velocityAfter.y();
+        curve << e << ' ' << ppClipped << ' ' << ppUnclipped << ' ' << pwClipped << ' ' << pwUnclipped << '\n';
+        std::cout << "e = " << e << ": pp clipped " << ppClipped << " unclipped " << ppUnclipped
+                  << " | pw clipped " << pwClipped << " unclipped " << pwUnclipped << "\n";
+        EXPECT_NEAR(ppUnclipped, e, 0.03);
+        EXPECT_NEAR(pwUnclipped, e, 0.03);
+        EXPECT_GE(ppClipped, e - 1e-3);
+        EXPECT_LE(ppClipped, e + 0.16);
+        EXPECT_GE(pwClipped, e - 1e-3);
+        EXPECT_LE(pwClipped, e + 0.16);
+        EXPECT_GE(ppClipped, ppUnclipped - 1e-9);
+        EXPECT_NEAR(ppClipped, pwClipped, 1e-3);  // same e, same model: same curve
+        EXPECT_GT(ppClipped, previousClipped);
+        previousClipped = ppClipped;
+    }
+}
+
+// Oblique impact in the gross-sliding regime (vt/vn well above 7/2 mu (1+e)): rigid-body
+// impulse theory gives vt'/vt = 1 - mu (1+e) vn/vt (= 1 - mu(1+e)/tan(theta) with theta
+// measured from the wall NORMAL) and w' = 2.5 mu (1+e) vn / R, e the achieved normal
+// restitution. Tolerances: vt ratio 0.5 % absolute (the normal impulse is exact, the
+// friction impulse follows it); spin 4 % (the lever arm is R - delta with delta/R up to
+// 3 % at 1 m/s instead of R).
+TEST(ObliqueImpact, GrossSlidingMatchesRigidBodyTheory)
+{
+    const double mu = 0.3, vn = 1.0;
+    const InteractionProperties properties = interaction(0.4, mu, 0.0);
+    for (double ratio : {2.5, 3.5, 5.0}) {
+        const double vt = ratio * vn;
+        const ImpactResult result = particleWallImpact(vn, vt, properties, true, 2e-7);
+        const double e = result.velocityAfter.y() / vn;
+        const double expectedRatio = 1.0 - mu * (1.0 + e) * vn / vt;
+        const double expectedSpin = 2.5 * mu * (1.0 + e) * vn / radius;
+        std::cout << "vt/vn " << ratio << ": vt'/vt " << result.velocityAfter.x() / vt << " theory "
+                  << expectedRatio << ", |w'| " << result.angularVelocityAfter.norm() << " theory "
+                  << expectedSpin << "\n";
+        EXPECT_NEAR(result.velocityAfter.x() / vt, expectedRatio, 5e-3);
+        EXPECT_NEAR(result.angularVelocityAfter.norm() / expectedSpin, 1.0, 0.04);
+        // The spin sense: rolling forward (w_z < 0 for motion along +x on a floor).
+        EXPECT_LT(result.angularVelocityAfter.z(), 0.0);
+    }
+}
+
+// Small impact angles (stick regime) behave smoothly: sweeping vt/vn from 0.05 to 4 the
+// tangential velocity ratio stays in [-1, 1] and changes by less than 0.15 between
+// neighbouring angles (step 0.05 in vt/vn) - no jumps. Curve: oblique_impact_curve.txt.
+TEST(ObliqueImpact, StickRegimeIsSmoothAndBounded)
+{
+    const InteractionProperties properties = interaction(0.4, 0.3, 0.0);
+    std::ofstream curve("oblique_impact_curve.txt");
+    curve << "# vt/vn vt'/vt (R w')/vt\n";
+    double previous = 0.0;
+    bool first = true;
+    for (int k = 1; k <= 80; ++k) {
+        const double ratio = 0.05 * k;
+        const ImpactResult result = particleWallImpact(1.0, ratio, properties, true, 1e-6);
+        const double tangentialRatio = result.velocityAfter.x() / ratio;
+        curve << ratio << ' ' << tangentialRatio << ' ' << -radius * result.angularVelocityAfter.z() / ratio << '\n';
+        EXPECT_LE(std::abs(tangentialRatio), 1.0 + 1e-9) << "vt/vn = " << ratio;
+        if (!first) {
+            EXPECT_LT(std::abs(tangentialRatio - previous), 0.15) << "jump at vt/vn = " << ratio;
+        }
+        previous = tangentialRatio;
+        first = false;
+    }
+}
