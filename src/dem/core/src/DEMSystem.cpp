@@ -557,8 +557,12 @@ void DEMSystem::wallForces(double tangentialIncrementTime)
             const Vec3 offset = x - closest;
             const double distanceSquared = offset.squaredNorm();
             if (distanceSquared >= radiusSquared) continue;
-            if (feature == FacetFeature::interior && offset.dot(facet.inwardNormal) < 0.0) {
-                penetrated = true;  // the centre is behind a wall face
+            // Penetrated: the centre is behind the facet's plane within its footprint (the
+            // offset from the closest point is anti-parallel to the inward normal; at a
+            // genuine convex edge the offset is oblique and this does not trigger).
+            const double normalOffset = offset.dot(facet.inwardNormal);
+            if (normalOffset < 0.0 && normalOffset * normalOffset > (1.0 - 1e-6) * distanceSquared) {
+                penetrated = true;
                 break;
             }
             const double distance = std::sqrt(distanceSquared);
