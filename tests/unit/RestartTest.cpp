@@ -1,0 +1,69 @@
+// Restart: write the state, read it into a freshly configured system, continue; the
+// result must be BITWISE identical to the uninterrupted run (tolerance 0: text with
+// max_digits10 round-trips doubles exactly and the neighbour list is rebuilt from the
+// stored reference positions, reproducing the summation order).
+
+#include "TestHelpers.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+using namespace demTest;
+
+namespace {
+void configure(DEMSystem& dem)
+{
+    setMaterials(dem, baseCase::particleParticle(), baseCase::particleWall());
+    addSurface(dem, boxSurface(Vec3(0, 0, 0), Vec3(0.02, 0.03, 0.02), 4));
+    InjectorSettings injector;
+    injector.name = "top";
+    injector.massFlowRate = 0.05;
+    injector.velocity = Vec3(0.5, -2.0, 0.3);
+    injector.seed = 2024;
+    dem.addInjector(injector, InjectionRegion::disc(Vec3(0.01, 0.025, 0.01), -Vec3::UnitY(), 0.008),
+                    SizeDistribution::baseCaseTruncatedNormal());
+    dem.addOutlet(Outlet::plane("never", Vec3(0, 1, 0), Vec3::UnitY()));
+    dem.setContactRegionClassifier(2, [](const ContactPointInfo& c) { return c.point.x() < 0.01 ? 0 : 1; });
+}
+} // namespace
+
+TEST(Restart, ContinuedRunIsBitwiseIdentical)
+{
+    const double dt = 1e-6;
+    const int firstLeg = 6000, secondLeg = 6000;
+    DEMSystem reference(settingsWithGravity(Vec3(0, -9.81, 0)));
+    configure(reference);
+    reference.run(dt, firstLeg);
+    std::stringstream state;
+    reference.writeState(state);
+    reference.run(dt, secondLeg);
+
+    DEMSystem restarted(settingsWithGravity(Vec3(0, -9.81, 0)));
+    configure(restarted);
+    restarted.readState(state);
+    restarted.run(dt, secondLeg);
+
+    const ParticleStore& a = reference.particles();
+    const ParticleStore& b = restarted.particles();
+    ASSERT_GT(a.ownedCount(), 30u);
+    ASSERT_EQ(a.ownedCount(), b.ownedCount());
+    for (std::size_t i = 0; i < a.ownedCount(); ++i) {
+        const std::int64_t j = b.indexOf(a.id[i]);
+        ASSERT_NE(j, noIndex);
+        EXPECT_EQ(a.position[i], b.position[static_cast<std::size_t>(j)]) << "id " << a.id[i];
+        EXPECT_EQ(a.velocity[i], b.velocity[static_cast<std::size_t>(j)]);
+        EXPECT_EQ(a.angularVelocity[i], b.angularVelocity[static_cast<std::size_t>(j)]);
+    }
+    EXPECT_EQ(reference.injector(0).injectedMass(), restarted.injector(0).injectedMass());
+    EXPECT_EQ(reference.injector(0).massAccumulator(), restarted.injector(0).massAccumulator());
+    EXPECT_EQ(reference.time(), restarted.time());
+    EXPECT_EQ(reference.massAccount().injectedMass, restarted.massAccount().injectedMass);
+    EXPECT_EQ(reference.massAccount().lostCount, 0u);
+    EXPECT_THROW(
+        {
+            std::istringstream garbage("notAState 3");
+            restarted.readState(garbage);
+        },
+        std::runtime_error);
+}
