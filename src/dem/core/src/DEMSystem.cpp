@@ -68,6 +68,7 @@ std::size_t DEMSystem::addInjector(const InjectorSettings& settings, const Injec
     injectors_.push_back(std::make_unique<Injector>(settings, region, sizes,
                                                     materials_.particleMaterial(settings.material).density));
     if (sizes.maxRadius() + settings_.skin > wallGridReach_) wallGridReach_ = 0.0;  // grid reach too small
+    largestRadius_ = std::max(largestRadius_, sizes.maxRadius());
     return injectors_.size() - 1;
 }
 
@@ -86,6 +87,7 @@ ParticleId DEMSystem::addParticle(const ParticleInit& init)
     needsRebuild_ = true;
     forcesValid_ = false;
     if (init.radius + settings_.skin > wallGridReach_) wallGridReach_ = 0.0;
+    largestRadius_ = std::max(largestRadius_, init.radius);
     return id;
 }
 
@@ -125,10 +127,7 @@ int DEMSystem::classify(const ContactPointInfo& info) const
 
 double DEMSystem::maxParticleRadius() const
 {
-    double maxRadius = 0.0;
-    for (std::size_t i = 0; i < particles_.size(); ++i) maxRadius = std::max(maxRadius, particles_.radius[i]);
-    for (const auto& injector : injectors_) maxRadius = std::max(maxRadius, injector->sizes().maxRadius());
-    return maxRadius;
+    return largestRadius_;
 }
 
 void DEMSystem::ensureWallGrid(double maxRadius)
@@ -138,6 +137,8 @@ void DEMSystem::ensureWallGrid(double maxRadius)
     if (wallGridReach_ > 0.0 && reach <= wallGridReach_ && walls_.hasSearchGrid()) return;
     walls_.buildSearchGrid(reach);
     wallGridReach_ = reach;
+    wallBoxLower_ = walls_.lowerCorner() - Vec3::Constant(reach);
+    wallBoxUpper_ = walls_.upperCorner() + Vec3::Constant(reach);
     facetWallMaterial_.resize(walls_.facetCount());
     for (std::size_t f = 0; f < walls_.facetCount(); ++f) {
         const std::size_t patch = static_cast<std::size_t>(walls_.facet(f).patch);
@@ -297,7 +298,7 @@ void DEMSystem::removeLeavers()
         }
         if (leftThrough >= 0) {
             removeParticle(i, leftThrough, "outlet " + outlets_[static_cast<std::size_t>(leftThrough)].name());
-        } else if (checkBox && !walls_.insideSearchBox(x)) {
+        } else if (checkBox && !((x.array() >= wallBoxLower_.array()).all() && (x.array() <= wallBoxUpper_.array()).all())) {
             removeParticle(i, -1, "left wall bounding box");
         }
     }

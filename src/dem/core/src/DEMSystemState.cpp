@@ -5,6 +5,7 @@
 
 #include "pneuBendDEM/DEMSystem.hpp"
 
+#include <algorithm>
 #include <istream>
 #include <limits>
 #include <ostream>
@@ -44,6 +45,7 @@ void DEMSystem::writeState(std::ostream& out) const
     out << stateMagic << ' ' << stateVersion << '\n';
     out << "time " << time_ << ' ' << stepCount_ << ' ' << nextId_ << ' ' << rebuildCounter_ << ' '
         << needsRebuild_ << ' ' << forcesValid_ << '\n';
+    out << "largestRadius " << largestRadius_ << '\n';
     out << "account " << account_.injectedCount << ' ' << account_.injectedMass << ' ' << account_.exitedCount << ' '
         << account_.exitedMass << ' ' << account_.lostCount << ' ' << account_.lostMass << '\n';
     out << "outlets " << outlets_.size() << '\n';
@@ -94,6 +96,9 @@ void DEMSystem::readState(std::istream& in)
     }
     expectKeyword(in, "time");
     in >> time_ >> stepCount_ >> nextId_ >> rebuildCounter_ >> needsRebuild_ >> forcesValid_;
+    double largestRadius = 0.0;
+    expectKeyword(in, "largestRadius");
+    in >> largestRadius;
     expectKeyword(in, "account");
     in >> account_.injectedCount >> account_.injectedMass >> account_.exitedCount >> account_.exitedMass >>
         account_.lostCount >> account_.lostMass;
@@ -109,6 +114,8 @@ void DEMSystem::readState(std::istream& in)
     std::size_t count = 0;
     in >> count;
     particles_ = ParticleStore();
+    largestRadius_ = 0.0;
+    for (const auto& injector : injectors_) largestRadius_ = std::max(largestRadius_, injector->sizes().maxRadius());
     particles_.reserve(std::max(count, settings_.reserveParticles));
     for (std::size_t k = 0; k < count; ++k) {
         ParticleId id = 0;
@@ -119,6 +126,7 @@ void DEMSystem::readState(std::istream& in)
         init.angularVelocity = readVec(in);
         if (!in) throw std::runtime_error("DEMSystem::readState: truncated particle record");
         const std::size_t i = particles_.addOwned(id, init, materials_.particleMaterial(init.material).density);
+        largestRadius_ = std::max(largestRadius_, init.radius);
         particles_.contactForce[i] = readVec(in);
         particles_.contactTorque[i] = readVec(in);
         in >> particles_.rollingTorqueMagnitude[i];
@@ -148,6 +156,7 @@ void DEMSystem::readState(std::istream& in)
     }
     for (auto& injector : injectors_) injector->readState(in);
     expectKeyword(in, "end");
+    largestRadius_ = std::max(largestRadius_, largestRadius);
     const bool pendingRebuild = needsRebuild_;
     wallGridReach_ = 0.0;
     ensureWallGrid(maxParticleRadius());

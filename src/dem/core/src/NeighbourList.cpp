@@ -87,7 +87,8 @@ void NeighbourList::buildPairs(const ParticleStore& particles)
     cellSize_ = cellSize;
     const std::int64_t cellCount = nx * ny * nz;
     if (static_cast<std::int64_t>(cellHead_.size()) < cellCount) {
-        cellHead_.assign(static_cast<std::size_t>(cellCount), -1);
+        // Grow with headroom: the particles' bounding box changes from build to build.
+        cellHead_.assign(static_cast<std::size_t>(cellCount + cellCount / 2), -1);
     }
     nextInCell_.resize(n);
     const double inverseCell = 1.0 / cellSize;

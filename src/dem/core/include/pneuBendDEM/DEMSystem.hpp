@@ -225,6 +225,9 @@ private:
     double elasticEnergy_ = 0.0;
     double maxOverlapRatio_ = 0.0;
     double cosWallMergeAngle_ = 0.0;
+    double largestRadius_ = 0.0;  // largest radius ever added or injectable (conservative)
+    Vec3 wallBoxLower_ = Vec3::Constant(-infinity);
+    Vec3 wallBoxUpper_ = Vec3::Constant(infinity);
 };
 
 } // namespace dem
