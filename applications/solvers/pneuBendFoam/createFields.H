@@ -103,5 +103,19 @@ surfaceScalarField phiBodyForces
     -fvc::flux(particleMomentumSource/rhoGas)
 );
 
+// Its cell reconstruction [m/s^2], the body force the momentum equation sees
+volVectorField particleBodyForce
+(
+    IOobject
+    (
+        "particleBodyForce",
+        runTime.timeName(),
+        mesh
+    ),
+    fvc::reconstruct(phiBodyForces)
+);
+
 #include "createMRF.H"
 #include "createFvOptions.H"
+
+#include "createDEMCloud.H"

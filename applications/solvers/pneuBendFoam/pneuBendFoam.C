@@ -36,9 +36,13 @@ Description
     constant/turbulenceProperties (the base cases use standard k-epsilon
     with wall functions); fvOptions are applied to U.
 
-    The particle cloud advances once per gas time step, before the PIMPLE
-    loop, and supplies S; until a cloud is configured S is zero and the
-    solver is a single-phase gas solver.
+    The particle cloud (Foam::demCloud, src/dem/openfoam; configured in
+    constant/cloudProperties, see demCloud.H) advances once per gas time
+    step, before the PIMPLE loop, in DEM sub-steps against the gas field of
+    the previous step, and supplies S (coupling voidFree; zero for oneWay
+    and none).  It writes lagrangian/<cloudName> and uniform/demState at
+    write times and restarts from them.  Without constant/cloudProperties S
+    is zero and the solver is a single-phase gas solver.
 
 Usage
     In a case folder:  blockMesh && pneuBendFoam
@@ -50,6 +54,7 @@ Usage
 #include "turbulentTransportModel.H"
 #include "pimpleControl.H"
 #include "fvOptions.H"
+#include "demCloud.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -89,7 +94,13 @@ int main(int argc, char *argv[])
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
         // The particle cloud advances here, once per gas step and outside
-        // the PIMPLE loop, and fills particleMomentumSource.
+        // the PIMPLE loop (DEM sub-steps against the gas field of the last
+        // step), and fills particleMomentumSource.
+        if (demCloudPtr.valid())
+        {
+            demCloudPtr->evolve();
+            demCloudPtr->setMomentumSource(particleMomentumSource);
+        }
         #include "bodyForceFlux.H"
 
         while (pimple.loop())
@@ -110,7 +121,17 @@ int main(int argc, char *argv[])
 
         runTime.write();
 
+        if (demCloudPtr.valid())
+        {
+            demCloudPtr->write();
+        }
+
         runTime.printExecutionTime(Info);
+    }
+
+    if (demCloudPtr.valid())
+    {
+        demCloudPtr->writeSummary();
     }
 
     Info<< "End\n" << endl;

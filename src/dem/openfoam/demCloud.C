@@ -1,0 +1,998 @@
+/*---------------------------------------------------------------------------*\
+    pneuBend: CFD-DEM of dilute pneumatic conveying through pipe bends
+\*---------------------------------------------------------------------------*/
+
+#include "demCloud.H"
+#include "demCoreBridge.H"
+#include "pneuBendDEM/DragLaw.hpp"
+
+#include "wallPolyPatch.H"
+#include "passiveParticleCloud.H"
+#include "IOField.H"
+#include "OFstream.H"
+#include "IFstream.H"
+#include "OSspecific.H"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(demCloud, 0);
+}
+
+const Foam::word Foam::demCloud::dictName("cloudProperties");
+
+const Foam::Enum<Foam::demCloud::couplingType>
+Foam::demCloud::couplingTypeNames
+({
+    { couplingType::voidFree, "voidFree" },
+    { couplingType::oneWay, "oneWay" },
+    { couplingType::none, "none" },
+});
+
+const Foam::Enum<Foam::demCloud::interpolationType>
+Foam::demCloud::interpolationTypeNames
+({
+    { interpolationType::cell, "cell" },
+    { interpolationType::cellPoint, "cellPoint" },
+});
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+using namespace Foam;
+
+// Stops on any keyword of dict not in allowed (typos must not pass silently)
+void checkKeywords(const dictionary& dict, const wordList& allowed)
+{
+    for (const entry& e : dict)
+    {
+        const word& key = e.keyword();
+        if (key == "FoamFile" || allowed.found(key))
+        {
+            continue;
+        }
+        FatalIOErrorInFunction(dict)
+            << "Unknown keyword '" << key << "' in " << dict.name() << nl
+            << "    allowed keywords: " << allowed
+            << exit(FatalIOError);
+    }
+}
+
+
+// Scalar entry with lo < value (or lo <= value) and value <= hi
+scalar readScalarInRange
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar lo,
+    const scalar hi,
+    const bool loIncluded = false
+)
+{
+    const scalar value = dict.get<scalar>(key);
+    const bool ok =
+        std::isfinite(value)
+     && (loIncluded ? value >= lo : value > lo)
+     && value <= hi;
+    if (!ok)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in " << dict.name() << " = " << value
+            << " is outside the allowed range "
+            << (loIncluded ? "[" : "(") << lo << ", " << hi << "]"
+            << exit(FatalIOError);
+    }
+    return value;
+}
+
+
+scalar readPositive(const dictionary& dict, const word& key)
+{
+    return readScalarInRange(dict, key, 0, GREAT);
+}
+
+
+// Word entry that must be one of allowed
+word readChoice(const dictionary& dict, const word& key, const wordList& allowed)
+{
+    const word value = dict.get<word>(key);
+    if (!allowed.found(value))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in " << dict.name() << " = " << value
+            << " is not one of the allowed values " << allowed
+            << exit(FatalIOError);
+    }
+    return value;
+}
+
+
+pneuBend::coupling::ElasticData readElastic(const dictionary& d)
+{
+    checkKeywords(d, wordList({"shearModulus", "poissonsRatio", "density"}));
+    pneuBend::coupling::ElasticData e;
+    e.shearModulus = readPositive(d, "shearModulus");
+    e.poissonRatio = readScalarInRange(d, "poissonsRatio", -1, 0.5 - SMALL);
+    return e;
+}
+
+
+pneuBend::coupling::PairData readPair(const dictionary& d)
+{
+    checkKeywords
+    (
+        d,
+        wordList({"restitution", "slidingFriction", "rollingFriction"})
+    );
+    pneuBend::coupling::PairData p;
+    p.restitution = readScalarInRange(d, "restitution", 0, 1);
+    p.slidingFriction = readScalarInRange(d, "slidingFriction", 0, GREAT, true);
+    p.rollingFriction = readScalarInRange(d, "rollingFriction", 0, GREAT, true);
+    return p;
+}
+
+
+// The faces of one patch as a FaceSet (local points)
+pneuBend::coupling::FaceSet patchFaces(const polyPatch& pp)
+{
+    pneuBend::coupling::FaceSet fs;
+    const pointField& pts = pp.localPoints();
+    fs.points.resize(3*pts.size());
+    forAll(pts, i)
+    {
+        for (direction k = 0; k < 3; ++k)
+        {
+            fs.points[3*i + k] = pts[i][k];
+        }
+    }
+    const faceList& faces = pp.localFaces();
+    fs.faces.resize(faces.size());
+    forAll(faces, facei)
+    {
+        fs.faces[facei].assign(faces[facei].begin(), faces[facei].end());
+    }
+    fs.facePatch.assign(faces.size(), pp.index());
+    return fs;
+}
+
+
+label patchIndex(const fvMesh& mesh, const dictionary& dict, const word& key, const word& name)
+{
+    const label patchi = mesh.boundaryMesh().findPatchID(name);
+    if (patchi < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in " << dict.name() << ": no patch '"
+            << name << "' in the mesh; patches: " << mesh.boundaryMesh().names()
+            << exit(FatalIOError);
+    }
+    return patchi;
+}
+
+
+double wallClock()
+{
+    return std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now().time_since_epoch()
+    ).count();
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::demCloud::demCloud
+(
+    const volVectorField& U,
+    const scalar rhoGas,
+    const scalar muGas,
+    const vector& g
+)
+:
+    mesh_(U.mesh()),
+    U_(U),
+    rhoGas_(rhoGas),
+    muGas_(muGas),
+    dict_
+    (
+        IOobject
+        (
+            dictName,
+            U.mesh().time().constant(),
+            U.mesh(),
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    cloudName_("demCloud"),
+    coupling_(couplingType::voidFree),
+    interpolation_(interpolationType::cellPoint),
+    timeStep_(0),
+    injectionStartTime_(0),
+    maxImpactSpeed_(15),
+    checkInterval_(100),
+    timeOffset_(U.mesh().time().value()),
+    cellImpulse_(U.mesh().nCells(), Zero),
+    stepParticleImpulse_(Zero),
+    stepSubSteps_(0),
+    stepExited_(0),
+    stepWallTime_(0),
+    stepMaxRe_(0),
+    gasSteps_(0),
+    walkMoves_(0),
+    globalSearches_(0),
+    injectionSearches_(0),
+    outsideKept_(0),
+    totalWallTime_(0),
+    totalSimulatedTime_(0),
+    totalParticleImpulse_(Zero),
+    maxBalanceError_(0)
+{
+    if (Pstream::parRun())
+    {
+        FatalErrorInFunction
+            << "demCloud runs in serial only (no domain decomposition of the"
+            << " DEM yet)" << exit(FatalError);
+    }
+    construct(g);
+}
+
+
+Foam::demCloud::~demCloud()
+{}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::demCloud::construct(const vector& g)
+{
+    using namespace pneuBend::coupling;
+    const dictionary& dict = dict_;
+
+    checkKeywords
+    (
+        dict,
+        wordList
+        ({
+            "cloudName", "coupling", "dragSource", "interpolation",
+            "timeStep", "injectionStartTime", "maxImpactSpeed",
+            "checkInterval", "skin", "contactModel", "particle", "wall",
+            "particleParticle", "particleWall", "injection", "outlets",
+            "wallPatches"
+        })
+    );
+
+    cloudName_ = dict.getOrDefault<word>("cloudName", "demCloud");
+
+    {
+        const word c = dict.get<word>("coupling");
+        if (c == "voidFraction")
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'coupling' in " << dict.name() << ": voidFraction"
+                << " (four-way with gas volume fraction) is not yet"
+                << " implemented; use one of " << couplingTypeNames.names()
+                << exit(FatalIOError);
+        }
+        coupling_ = couplingTypeNames.get("coupling", dict);
+    }
+    {
+        const word ds = dict.get<word>("dragSource");
+        if (ds == "semiImplicit")
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'dragSource' in " << dict.name() << ": semiImplicit"
+                << " is not yet implemented; use explicit"
+                << exit(FatalIOError);
+        }
+        readChoice(dict, "dragSource", wordList({"explicit"}));
+    }
+    interpolation_ = interpolationTypeNames.get("interpolation", dict);
+    timeStep_ = readScalarInRange(dict, "timeStep", 0, 1);
+    injectionStartTime_ =
+        readScalarInRange(dict, "injectionStartTime", 0, GREAT, true);
+    maxImpactSpeed_ = dict.found("maxImpactSpeed")
+        ? readPositive(dict, "maxImpactSpeed") : 15.0;
+    checkInterval_ = dict.getOrDefault<label>("checkInterval", 100);
+    if (checkInterval_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'checkInterval' in " << dict.name() << " = "
+            << checkInterval_ << " must be >= 1" << exit(FatalIOError);
+    }
+
+    // Time offset of a restart (core time = runTime - timeOffset_)
+    const fileName adapterState =
+        mesh_.time().timePath()/"uniform"/"demCloudState";
+    if (isFile(adapterState))
+    {
+        IFstream is(adapterState);
+        const dictionary stateDict(is);
+        timeOffset_ = stateDict.get<scalar>("timeOffset");
+    }
+
+    // Core: materials and models
+    CoreSettings settings;
+    for (direction k = 0; k < 3; ++k)
+    {
+        settings.gravity[k] = g[k];
+    }
+    settings.skin = dict.found("skin")
+        ? readScalarInRange(dict, "skin", 0, 0.1) : 0.4e-3;
+    {
+        const dictionary& cm = dict.subDict("contactModel");
+        checkKeywords(cm, wordList({"normalTangential", "rolling"}));
+        settings.normalTangentialModel =
+            readChoice(cm, "normalTangential", wordList({"hertzMindlin"}));
+        settings.rollingModel = readChoice
+        (
+            cm, "rolling", wordList({"constantDirectionalTorque", "none"})
+        );
+    }
+    {
+        const dictionary& pd = dict.subDict("particle");
+        settings.particleElastic = readElastic(pd);
+        settings.particleDensity = readPositive(pd, "density");
+    }
+    {
+        const dictionary& wd = dict.subDict("wall");
+        if (wd.found("density"))
+        {
+            FatalIOErrorInFunction(wd)
+                << "Entry 'density' in " << wd.name() << " is not used:"
+                << " the wall is fixed; allowed keywords:"
+                << " (shearModulus poissonsRatio)" << exit(FatalIOError);
+        }
+        settings.wallElastic = readElastic(wd);
+    }
+    settings.particleParticle = readPair(dict.subDict("particleParticle"));
+    settings.particleWall = readPair(dict.subDict("particleWall"));
+
+    try
+    {
+        core_.reset(new DEMCore(settings));
+    }
+    catch (const CoreError& e)
+    {
+        FatalIOErrorInFunction(dict)
+            << "In " << dict.name() << ": " << e.what()
+            << " (parameter " << e.parameter() << ")" << exit(FatalIOError);
+    }
+
+    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+
+    // Walls
+    labelList wallPatches;
+    if (dict.found("wallPatches"))
+    {
+        const wordList names(dict.get<wordList>("wallPatches"));
+        wallPatches.setSize(names.size());
+        forAll(names, i)
+        {
+            wallPatches[i] = patchIndex(mesh_, dict, "wallPatches", names[i]);
+        }
+    }
+    else
+    {
+        DynamicList<label> walls;
+        forAll(patches, patchi)
+        {
+            if (isA<wallPolyPatch>(patches[patchi]))
+            {
+                walls.append(patchi);
+            }
+        }
+        wallPatches.transfer(walls);
+    }
+    if (wallPatches.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "No wall patches: set 'wallPatches' in " << dict.name()
+            << "; patches: " << patches.names() << exit(FatalIOError);
+    }
+
+    // Outlets
+    wordList outletNames(wordList({"outlet"}));
+    if (dict.found("outlets"))
+    {
+        outletNames = dict.get<wordList>("outlets");
+    }
+
+    // Injection
+    const dictionary& inj = dict.subDict("injection");
+    checkKeywords
+    (
+        inj,
+        wordList
+        ({
+            "patch", "solidsMassFlux", "massFlowRate", "velocity", "seed",
+            "sizeDistribution"
+        })
+    );
+    const label inletPatch =
+        patchIndex(mesh_, inj, "patch", inj.get<word>("patch"));
+    const scalar inletArea = gSum(mag(patches[inletPatch].faceAreas()));
+
+    InjectionData injection;
+    if (inj.found("solidsMassFlux") == inj.found("massFlowRate"))
+    {
+        FatalIOErrorInFunction(inj)
+            << "Give exactly one of 'solidsMassFlux' [kg/m^2/s] or"
+            << " 'massFlowRate' [kg/s] in " << inj.name()
+            << exit(FatalIOError);
+    }
+    if (inj.found("solidsMassFlux"))
+    {
+        injection.massFlowRate =
+            readScalarInRange(inj, "solidsMassFlux", 0, GREAT, true)
+           *inletArea;
+    }
+    else
+    {
+        injection.massFlowRate =
+            readScalarInRange(inj, "massFlowRate", 0, GREAT, true);
+    }
+    {
+        const vector v = inj.get<vector>("velocity");
+        for (direction k = 0; k < 3; ++k)
+        {
+            injection.velocity[k] = v[k];
+        }
+    }
+    {
+        const label seed = inj.getOrDefault<label>("seed", 12345);
+        if (seed < 0)
+        {
+            FatalIOErrorInFunction(inj)
+                << "Entry 'seed' in " << inj.name() << " = " << seed
+                << " must be >= 0" << exit(FatalIOError);
+        }
+        injection.seed = std::uint64_t(seed);
+    }
+    injection.startTime = max(injectionStartTime_ - timeOffset_, 0);
+    {
+        const dictionary& sd = inj.subDict("sizeDistribution");
+        injection.sizeType = readChoice
+        (
+            sd, "type", wordList({"fixed", "uniform", "truncatedNormal"})
+        );
+        injection.radius = injection.minRadius = injection.maxRadius = 0;
+        injection.meanRadius = injection.standardDeviation = 0;
+        if (injection.sizeType == "fixed")
+        {
+            checkKeywords(sd, wordList({"type", "diameter"}));
+            injection.radius = 0.5*readPositive(sd, "diameter");
+            injection.minRadius = injection.maxRadius = injection.radius;
+        }
+        else
+        {
+            if (injection.sizeType == "uniform")
+            {
+                checkKeywords
+                (
+                    sd, wordList({"type", "minDiameter", "maxDiameter"})
+                );
+            }
+            else
+            {
+                checkKeywords
+                (
+                    sd,
+                    wordList
+                    ({
+                        "type", "minDiameter", "maxDiameter",
+                        "meanDiameter", "standardDeviation"
+                    })
+                );
+                injection.meanRadius = 0.5*readPositive(sd, "meanDiameter");
+                injection.standardDeviation =
+                    0.5*readPositive(sd, "standardDeviation");
+            }
+            injection.minRadius = 0.5*readPositive(sd, "minDiameter");
+            injection.maxRadius = 0.5*readPositive(sd, "maxDiameter");
+            if (injection.maxRadius < injection.minRadius)
+            {
+                FatalIOErrorInFunction(sd)
+                    << "Entry 'maxDiameter' in " << sd.name()
+                    << " must be >= minDiameter" << exit(FatalIOError);
+            }
+        }
+    }
+
+    try
+    {
+        for (const label patchi : wallPatches)
+        {
+            core_->addWalls(patchFaces(patches[patchi]));
+        }
+        for (const word& name : outletNames)
+        {
+            const label patchi = patchIndex(mesh_, dict, "outlets", name);
+            core_->addOutlet(name, patchFaces(patches[patchi]));
+        }
+        core_->addInjector
+        (
+            "injection", injection, patchFaces(patches[inletPatch])
+        );
+    }
+    catch (const CoreError& e)
+    {
+        FatalIOErrorInFunction(dict)
+            << "In " << dict.name() << ": " << e.what()
+            << " (parameter " << e.parameter() << ")" << exit(FatalIOError);
+    }
+
+    // Sub-step check
+    const TimeStepData ts = core_->checkTimeStep(timeStep_, maxImpactSpeed_);
+
+    Info<< "demCloud " << cloudName_ << ": coupling "
+        << couplingTypeNames[coupling_] << ", interpolation "
+        << interpolationTypeNames[interpolation_] << nl
+        << "    walls: " << core_->wallFacetCount() << " facets of patches "
+        << UIndirectList<word>(patches.names(), wallPatches) << nl
+        << "    outlets: " << outletNames << nl
+        << "    injection at patch " << patches[inletPatch].name()
+        << " (area " << inletArea << " m^2): " << injection.massFlowRate
+        << " kg/s from t = " << injectionStartTime_ << " s, radius "
+        << injection.minRadius << " .. " << injection.maxRadius << " m" << nl
+        << "    gas rho = " << rhoGas_ << " kg/m^3, mu = " << muGas_
+        << " Pa s" << nl
+        << "    DEM sub-step " << timeStep_ << " s: Rayleigh time "
+        << ts.rayleighTime << " s (dt/T_R = " << ts.rayleighRatio
+        << "), Hertz contact time at " << maxImpactSpeed_ << " m/s "
+        << ts.contactTime << " s (" << ts.stepsPerContact
+        << " sub-steps per contact)" << endl;
+
+    if (ts.status == 2)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'timeStep' in " << dict.name() << " = " << timeStep_
+            << " is too large: " << ts.message.c_str() << nl
+            << "    (limits: dt <= 0.3 T_R and >= 10 sub-steps per contact)"
+            << exit(FatalIOError);
+    }
+    else if (ts.status == 1)
+    {
+        WarningInFunction
+            << "DEM sub-step " << timeStep_ << " s is marginal: "
+            << ts.message.c_str() << nl
+            << "    (recommended: dt <= 0.2 T_R and >= 20 sub-steps per"
+            << " contact)" << endl;
+    }
+
+    core_->setForceCallback([this](double) { this->computeDrag(); });
+
+    readState();
+}
+
+
+void Foam::demCloud::readState()
+{
+    const fileName dir = mesh_.time().timePath()/"uniform";
+    const fileName coreState = dir/"demState";
+    if (!isFile(coreState))
+    {
+        return;
+    }
+
+    std::ifstream is(coreState.c_str());
+    std::ostringstream buffer;
+    buffer << is.rdbuf();
+    try
+    {
+        core_->readState(buffer.str());
+    }
+    catch (const pneuBend::coupling::CoreError& e)
+    {
+        FatalErrorInFunction
+            << "Cannot read the DEM state " << coreState << ": " << e.what()
+            << nl << "    (the case configuration must be the one that wrote"
+            << " it)" << exit(FatalError);
+    }
+
+    const fileName adapterState = dir/"demCloudState";
+    if (isFile(adapterState))
+    {
+        IFstream ais(adapterState);
+        const dictionary stateDict(ais);
+        const labelList ids(stateDict.get<labelList>("ids"));
+        const labelList cells(stateDict.get<labelList>("cells"));
+        forAll(ids, i)
+        {
+            const std::size_t id = std::size_t(ids[i]);
+            if (cellOfId_.size() <= id)
+            {
+                cellOfId_.resize(id + 1, -1);
+            }
+            cellOfId_[id] = cells[i];
+        }
+        stateDict.readIfPresent("totalParticleImpulse", totalParticleImpulse_);
+    }
+
+    const pneuBend::coupling::AccountData a = core_->account();
+    Info<< "demCloud " << cloudName_ << ": restart from " << coreState
+        << " at DEM time " << core_->time() << " s: " << a.inDomainCount
+        << " particles in the domain, " << a.injectedCount << " injected, "
+        << a.exitedCount << " exited, " << a.lostCount << " lost" << endl;
+}
+
+
+Foam::label Foam::demCloud::locate(const point& x, label celli)
+{
+    if (celli < 0)
+    {
+        ++injectionSearches_;
+        celli = mesh_.findCell(x);
+        if (celli < 0)
+        {
+            ++outsideKept_;
+            celli = mesh_.findNearestCell(x);
+        }
+        return celli;
+    }
+
+    const cellList& cells = mesh_.cells();
+    const vectorField& Cf = mesh_.faceCentres();
+    const vectorField& Sf = mesh_.faceAreas();
+    const labelList& own = mesh_.faceOwner();
+    const labelList& nei = mesh_.faceNeighbour();
+    const label nInternal = mesh_.nInternalFaces();
+
+    for (label move = 0; move < 50; ++move)
+    {
+        // Interior face whose plane x lies furthest outside of
+        scalar worst = 0;
+        label exitFace = -1;
+        for (const label facei : cells[celli])
+        {
+            if (facei >= nInternal)
+            {
+                continue;
+            }
+            const scalar d = ((x - Cf[facei]) & Sf[facei])/mag(Sf[facei]);
+            const scalar outside = (own[facei] == celli ? d : -d);
+            if (outside > worst)
+            {
+                worst = outside;
+                exitFace = facei;
+            }
+        }
+        if (exitFace < 0)
+        {
+            return celli;
+        }
+        celli = (own[exitFace] == celli ? nei[exitFace] : own[exitFace]);
+        ++walkMoves_;
+    }
+
+    // The walk did not settle: one global search
+    ++globalSearches_;
+    const label found = mesh_.findCell(x);
+    if (found >= 0)
+    {
+        return found;
+    }
+    ++outsideKept_;
+    return celli;
+}
+
+
+void Foam::demCloud::computeDrag()
+{
+    pneuBend::coupling::DEMCore& core = *core_;
+    const std::size_t n = core.size();
+    const std::uint64_t* ids = core.ids();
+    const double* x = core.positions();
+    const double* v = core.velocities();
+    const double* r = core.radii();
+    double* f = core.externalForces();
+
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const std::size_t id = std::size_t(ids[i]);
+        if (cellOfId_.size() <= id)
+        {
+            cellOfId_.resize(max(id + 1, 2*cellOfId_.size()), -1);
+        }
+        const point position(x[3*i], x[3*i + 1], x[3*i + 2]);
+        const label celli = locate(position, cellOfId_[id]);
+        cellOfId_[id] = celli;
+
+        if (coupling_ == couplingType::none)
+        {
+            f[3*i] = f[3*i + 1] = f[3*i + 2] = 0;
+            continue;
+        }
+
+        const vector Ug =
+        (
+            interpolation_ == interpolationType::cell
+          ? U_[celli]
+          : interpolator_->interpolate(position, celli)
+        );
+        const double u[3] = {Ug.x(), Ug.y(), Ug.z()};
+        double Re = 0;
+        pneuBend::dem::drag::dragForce
+        (
+            u, v + 3*i, r[i], rhoGas_, muGas_, f + 3*i, &Re
+        );
+        stepMaxRe_ = max(stepMaxRe_, Re);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::demCloud::present(const fvMesh& mesh)
+{
+    return isFile(mesh.time().constantPath()/dictName);
+}
+
+
+void Foam::demCloud::evolve()
+{
+    const Time& runTime = mesh_.time();
+    const scalar dtf = runTime.deltaTValue();
+    const label nSub = label(std::round(dtf/timeStep_));
+    if (nSub < 1 || mag(nSub*timeStep_ - dtf) > 1e-6*dtf)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "The gas time step " << dtf << " s is not an integer multiple"
+            << " of 'timeStep' " << timeStep_ << " s in " << dict_.name()
+            << " (deltaT/timeStep = " << dtf/timeStep_ << ")"
+            << exit(FatalIOError);
+    }
+    const scalar dtSub = dtf/nSub;
+    const double start = wallClock();
+
+    if (interpolation_ == interpolationType::cellPoint)
+    {
+        interpolator_.reset(new interpolationCellPoint<vector>(U_));
+    }
+    stepMaxRe_ = 0;
+
+    for (label k = 0; k < nSub; ++k)
+    {
+        try
+        {
+            core_->step(dtSub);
+        }
+        catch (const std::exception& e)
+        {
+            FatalErrorInFunction
+                << "DEM step failed at t = " << core_->time() + timeOffset_
+                << " s: " << e.what() << exit(FatalError);
+        }
+    }
+    interpolator_.reset();
+
+    // Drag impulse of the step into the particles' cells
+    cellImpulse_ = Zero;
+    stepParticleImpulse_ = Zero;
+    {
+        const std::size_t n = core_->size();
+        const std::uint64_t* ids = core_->ids();
+        const double* J = core_->externalImpulses();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const vector impulse(J[3*i], J[3*i + 1], J[3*i + 2]);
+            cellImpulse_[cellOfId_[ids[i]]] += impulse;
+            stepParticleImpulse_ += impulse;
+        }
+    }
+    stepExited_ = 0;
+    for (const pneuBend::coupling::RemovedData& p : core_->takeRemoved())
+    {
+        const vector impulse(p.impulse[0], p.impulse[1], p.impulse[2]);
+        label& celli = cellOfId_[p.id];
+        if (celli >= 0)
+        {
+            cellImpulse_[celli] += impulse;
+        }
+        stepParticleImpulse_ += impulse;
+        celli = -1;
+        if (p.outlet >= 0)
+        {
+            ++stepExited_;
+        }
+        else
+        {
+            WarningInFunction
+                << "Particle " << label(p.id) << " lost at t = "
+                << runTime.value() << " s, position ("
+                << p.position[0] << ' ' << p.position[1] << ' '
+                << p.position[2] << "): " << p.reason.c_str() << endl;
+        }
+    }
+    core_->resetExternalImpulse();
+    totalParticleImpulse_ += stepParticleImpulse_;
+
+    stepSubSteps_ = nSub;
+    stepWallTime_ = wallClock() - start;
+    totalWallTime_ += stepWallTime_;
+    totalSimulatedTime_ += dtf;
+    ++gasSteps_;
+
+    const pneuBend::coupling::AccountData a = core_->account();
+    Info<< "demCloud " << cloudName_ << ": " << a.inDomainCount
+        << " in domain, " << a.injectedCount << " injected, "
+        << a.exitedCount << " exited, " << a.lostCount << " lost; "
+        << nSub << " DEM sub-steps, " << stepWallTime_/(1e3*dtf)
+        << " s wall time per simulated ms; max Re " << stepMaxRe_ << nl
+        << "demCloud mass: injected " << a.injectedMass << " kg = in domain "
+        << a.inDomainMass << " + exited " << a.exitedMass << " + lost "
+        << a.lostMass << " (difference "
+        << a.injectedMass - a.inDomainMass - a.exitedMass - a.lostMass
+        << " kg)" << endl;
+
+    if (gasSteps_ % checkInterval_ == 0)
+    {
+        std::string summary;
+        if (!core_->checkState(summary))
+        {
+            FatalErrorInFunction
+                << "Unhealthy DEM state at t = " << runTime.value() << " s:"
+                << nl << summary.c_str() << nl
+                << "    (reduce 'timeStep' in " << dict_.name()
+                << " or check the materials)" << exit(FatalError);
+        }
+    }
+}
+
+
+void Foam::demCloud::setMomentumSource(volVectorField& S)
+{
+    const scalar dtf = mesh_.time().deltaTValue();
+    if (coupling_ == couplingType::voidFree)
+    {
+        S.primitiveFieldRef() = cellImpulse_/(dtf*mesh_.V());
+    }
+    else
+    {
+        S.primitiveFieldRef() = Zero;
+    }
+    S.correctBoundaryConditions();
+
+    if (coupling_ == couplingType::voidFree)
+    {
+        const vector sourceImpulse =
+            gSum(S.primitiveField()*mesh_.V())*dtf;
+        const scalar scale = max(mag(stepParticleImpulse_), VSMALL);
+        const scalar error = mag(sourceImpulse - stepParticleImpulse_)/scale;
+        if (mag(stepParticleImpulse_) > VSMALL)
+        {
+            maxBalanceError_ = max(maxBalanceError_, error);
+        }
+        Info<< "demCloud momentum balance: drag impulse on particles "
+            << stepParticleImpulse_ << " N s, gas source integral "
+            << sourceImpulse << " N s, relative difference " << error
+            << endl;
+    }
+}
+
+
+void Foam::demCloud::writeLagrangian() const
+{
+    const pneuBend::coupling::DEMCore& core = *core_;
+    const label n = label(core.size());
+    const std::uint64_t* ids = core.ids();
+    const double* x = core.positions();
+    const double* v = core.velocities();
+    const double* w = core.angularVelocities();
+    const double* r = core.radii();
+
+    passiveParticleCloud cloud(mesh_, cloudName_, IDLList<passiveParticle>());
+    for (label i = 0; i < n; ++i)
+    {
+        const point position(x[3*i], x[3*i + 1], x[3*i + 2]);
+        passiveParticle* p = new passiveParticle
+        (
+            mesh_, position, cellOfId_[ids[i]]
+        );
+        p->origId() = label(ids[i]);
+        cloud.addParticle(p);
+    }
+
+    IOField<scalar> d(cloud.fieldIOobject("d", IOobject::NO_READ), n);
+    IOField<vector> U(cloud.fieldIOobject("U", IOobject::NO_READ), n);
+    IOField<vector> omega(cloud.fieldIOobject("omega", IOobject::NO_READ), n);
+    for (label i = 0; i < n; ++i)
+    {
+        d[i] = 2*r[i];
+        U[i] = vector(v[3*i], v[3*i + 1], v[3*i + 2]);
+        omega[i] = vector(w[3*i], w[3*i + 1], w[3*i + 2]);
+    }
+
+    // Legacy positions ("(x y z) celli") beside v1912's coordinates
+    const bool oldWritePositions = particle::writeLagrangianPositions;
+    particle::writeLagrangianPositions = true;
+    cloud.write(n > 0);
+    particle::writeLagrangianPositions = oldWritePositions;
+
+    d.write(n > 0);
+    U.write(n > 0);
+    omega.write(n > 0);
+}
+
+
+void Foam::demCloud::writeState() const
+{
+    const fileName dir = mesh_.time().timePath()/"uniform";
+    mkDir(dir);
+
+    {
+        std::ofstream os((dir/"demState").c_str());
+        os << core_->writeState();
+        if (!os)
+        {
+            FatalErrorInFunction
+                << "Cannot write " << dir/"demState" << exit(FatalError);
+        }
+    }
+
+    const pneuBend::coupling::DEMCore& core = *core_;
+    const label n = label(core.size());
+    labelList ids(n), cells(n);
+    for (label i = 0; i < n; ++i)
+    {
+        ids[i] = label(core.ids()[i]);
+        cells[i] = cellOfId_[core.ids()[i]];
+    }
+    OFstream os(dir/"demCloudState");
+    os.precision(17);
+    os  << "// pneuBend demCloud restart state (with demState)" << nl;
+    os.writeEntry("timeOffset", timeOffset_);
+    os.writeEntry("totalParticleImpulse", totalParticleImpulse_);
+    os.writeEntry("ids", ids);
+    os.writeEntry("cells", cells);
+}
+
+
+void Foam::demCloud::write() const
+{
+    if (!mesh_.time().writeTime())
+    {
+        return;
+    }
+    writeLagrangian();
+    writeState();
+}
+
+
+void Foam::demCloud::writeSummary() const
+{
+    const pneuBend::coupling::AccountData a = core_->account();
+    Info<< nl << "demCloud " << cloudName_ << " summary:" << nl
+        << "    particles: " << a.injectedCount << " injected, "
+        << a.inDomainCount << " in domain, " << a.exitedCount << " exited, "
+        << a.lostCount << " lost" << nl
+        << "    mass: injected " << a.injectedMass << " kg, in domain "
+        << a.inDomainMass << ", exited " << a.exitedMass << ", lost "
+        << a.lostMass << nl
+        << "    gas steps " << gasSteps_ << ", DEM time " << core_->time()
+        << " s (" << core_->stepCount() << " sub-steps)" << nl
+        << "    DEM wall time " << totalWallTime_ << " s = "
+        << totalWallTime_/max(1e3*totalSimulatedTime_, VSMALL)
+        << " s per simulated ms" << nl
+        << "    cell tracking: " << walkMoves_ << " walk moves, "
+        << injectionSearches_ << " searches for new particles, "
+        << globalSearches_ << " global searches after a failed walk, "
+        << outsideKept_ << " positions outside every cell" << nl
+        << "    total drag impulse on particles " << totalParticleImpulse_
+        << " N s; largest relative momentum-balance error "
+        << maxBalanceError_ << nl << endl;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,343 @@
+/*---------------------------------------------------------------------------*\
+    pneuBend: CFD-DEM of dilute pneumatic conveying through pipe bends
+-------------------------------------------------------------------------------
+Class
+    Foam::demCloud
+
+Description
+    The DEM particle cloud of pneuBendFoam: builds the pneuBend DEM core
+    (pneuBendDEM::DEMSystem, through the plain C++ facade
+    pneuBend::coupling::DEMCore) from the case mesh and constant/cloudProperties,
+    advances it by one gas time step in DEM sub-steps, and returns the
+    particles' momentum source on the gas.
+
+    Geometry from the mesh:
+      - walls: the faces of the wall patches (default: every wall-type patch),
+        fan-triangulated by the core; particles collide with the mesh's own
+        boundary faces.
+      - outlets: plane of each outlet patch; a particle whose centre crosses it
+        is removed and counted as exited.
+      - injection: random points of the inlet patch faces, by mass (Gs x patch
+        area or a mass flow rate).
+
+    Cell tracking: every particle keeps its mesh cell.  Each sub-step the cell
+    is updated by a face-crossing walk from the last cell (leave through the
+    face whose plane the centre lies furthest outside of; interior faces only);
+    a newly injected particle, or a walk that has not converged in 50 moves,
+    uses one global search (polyMesh::findCell, octree), counted and reported;
+    a centre outside every cell (within the wall triangulation tolerance)
+    keeps its last cell (counted).  A particle is never without a cell.
+
+    Drag (pneuBendDEM/DragLaw.hpp): Schiller-Naumann, Stokes below Re = 0.5,
+    C_D = 0.44 above Re = 1000, Re = rho_g D |u - v|/mu_g,
+        f = 1/2 C_D rho_g pi R^2 |u - v| (u - v),
+    with u the gas velocity of the particle's cell (interpolation cell) or
+    interpolated linearly in the cell's tetrahedra from the cell and point
+    values (interpolation cellPoint).  Drag is evaluated EVERY DEM SUB-STEP,
+    at the sub-step's particle position and velocity, against the gas field
+    FROZEN at the start of the gas step: the drag relaxation time of the base
+    particle (of order 0.1-1 s; v_t/g = 0.9 s at the terminal slip) is >> the
+    sub-step (1e-6 s) and >> the gas step (1e-4 s), so the gas field may be frozen, but a
+    particle moves by up to 1 mm per gas step and changes cells within it,
+    and its velocity changes in every wall contact (0.1 ms long): the slip,
+    and so the drag, must follow the particle sub-step by sub-step.
+    (The velocity-Verlet half kick at the start of a gas step uses the drag
+    evaluated at the end of the previous sub-step, as the integrator requires;
+    the impulse booked below is exactly the one the particles received.)
+
+    Momentum source (coupling voidFree): the core integrates each particle's
+    drag impulse over the sub-steps of the gas step (its externalImpulse,
+    f dt/2 per half kick).  At the end of the gas step the whole impulse of a
+    particle is added to the particle's CURRENT cell (a particle that left
+    through an outlet during the step: to its last cell), and
+        S = sum(impulse)/(dt_f V_cell)   [N/m^3],
+    without under-relaxation, smoothing or blending.  Hence
+    sum_cells S V dt_f equals the total drag impulse on the particles,
+    including the ones that left, to round-off; both are logged each step
+    ("momentum balance").  Depositing at the end of the step shifts the
+    source by at most the particle's path within a gas step (~0.7 mm at
+    7 m/s and 1e-4 s), below the cell size (>= 1.5 mm).  The gas sees -S/rho.
+    coupling oneWay: drag on the particles, S = 0; none: no drag, S = 0.
+
+    Checks: the core's time-step check (Rayleigh time of the smallest
+    particle, Hertz contact time at maxImpactSpeed) is reported at start-up;
+    an "error" status stops with FatalIOError on timeStep, a "warning" is a
+    Warning.  Every checkInterval gas steps the core's checkState() (NaN,
+    overlaps, speeds, lost particles, mass balance) is called and an
+    unhealthy state stops the run with the diagnosis.  Lost particles are
+    reported in a Warning with their position and reason.
+
+    Output at write times (time()/writeTime()):
+      - <time>/lagrangian/<cloudName>/positions (legacy "(x y z) celli", what
+        ParaView 5.11 and foamToVTK read), coordinates (barycentric, v1912),
+        origId (DEM particle id), origProcId, d [m], U [m/s], omega [rad/s];
+        ascii or binary after the case's writeFormat.
+      - <time>/uniform/demState: the core's full dynamic state at full
+        precision (particles, contact histories, injector RNG and mass
+        accumulator, mass account), and <time>/uniform/demCloudState (the
+        adapter's time offset, particle cells and counters).  A run started
+        from that time continues exactly.
+
+    Serial runs only (a parallel run stops with a FatalError).
+
+Usage
+    constant/cloudProperties:
+    \verbatim
+    cloudName           demCloud;     // lagrangian/<cloudName>
+    coupling            voidFree;     // voidFree | oneWay | none
+                                      // (voidFraction: not yet implemented)
+    dragSource          explicit;     // explicit (semiImplicit: not yet implemented)
+    interpolation       cellPoint;    // cell | cellPoint
+    timeStep            1e-6;         // DEM sub-step [s]; deltaT/timeStep
+                                      // must be an integer (to 1e-6)
+    injectionStartTime  0.5;          // [s] the gas develops alone before
+    maxImpactSpeed      15;           // [m/s] for the contact-time check
+    checkInterval       100;          // gas steps between state checks
+    skin                0.4e-3;       // optional, Verlet skin [m]
+
+    contactModel
+    {
+        normalTangential    hertzMindlin;
+        rolling             constantDirectionalTorque;   // | none
+    }
+
+    particle
+    {
+        density         1123;         // [kg/m^3]
+        shearModulus    1e7;          // [Pa]
+        poissonsRatio   0.3;
+    }
+
+    wall
+    {
+        shearModulus    7.93e10;      // steel (assumption)
+        poissonsRatio   0.3;
+    }
+
+    particleParticle
+    {
+        restitution     0.4;          // (0, 1]
+        slidingFriction 0.3;          // >= 0
+        rollingFriction 0.005;        // >= 0
+    }
+
+    particleWall
+    {
+        restitution     0.4;
+        slidingFriction 0.3;
+        rollingFriction 0.005;
+    }
+
+    injection
+    {
+        patch           inlet;
+        solidsMassFlux  31.1;         // [kg/m^2/s] over the patch area
+        // massFlowRate 0.061;        // [kg/s] (instead of solidsMassFlux)
+        velocity        (7 0 0);      // [m/s]
+        seed            12345;
+        sizeDistribution
+        {
+            type        uniform;      // fixed | uniform | truncatedNormal
+            minDiameter 2.3e-3;       // [m]
+            maxDiameter 3.3e-3;
+            // fixed:           diameter
+            // truncatedNormal: meanDiameter standardDeviation
+            //                  minDiameter maxDiameter
+        }
+    }
+
+    outlets             (outlet);     // optional, default (outlet)
+    wallPatches         (wall);       // optional, default: all wall patches
+    \endverbatim
+
+    Every entry is checked: a missing or wrong entry (unknown keyword, value
+    out of range, unknown name) stops with a FatalIOError naming the
+    dictionary, the keyword and the allowed values.
+
+SourceFiles
+    demCloud.C
+    demCoreBridge.cpp
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef demCloud_H
+#define demCloud_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "IOdictionary.H"
+#include "Enum.H"
+#include "interpolationCellPoint.H"
+
+#include <memory>
+#include <vector>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace pneuBend
+{
+namespace coupling
+{
+    class DEMCore;
+}
+}
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                           Class demCloud Declaration
+\*---------------------------------------------------------------------------*/
+
+class demCloud
+{
+public:
+
+    enum class couplingType { voidFree, oneWay, none };
+    enum class interpolationType { cell, cellPoint };
+
+    static const Enum<couplingType> couplingTypeNames;
+    static const Enum<interpolationType> interpolationTypeNames;
+
+    //- Name of the dictionary in constant/
+    static const word dictName;
+
+
+private:
+
+    // Private data
+
+        const fvMesh& mesh_;
+        const volVectorField& U_;
+        const scalar rhoGas_;
+        const scalar muGas_;
+
+        IOdictionary dict_;
+
+        word cloudName_;
+        couplingType coupling_;
+        interpolationType interpolation_;
+        scalar timeStep_;
+        scalar injectionStartTime_;
+        scalar maxImpactSpeed_;
+        label checkInterval_;
+
+        //- runTime = core time + timeOffset_
+        scalar timeOffset_;
+
+        std::unique_ptr<pneuBend::coupling::DEMCore> core_;
+
+        //- Cell of each particle by DEM id (-1: none)
+        std::vector<label> cellOfId_;
+
+        //- Drag impulse per cell over the last gas step [N s]
+        vectorField cellImpulse_;
+
+        //- Gas velocity interpolation during evolve()
+        std::unique_ptr<interpolationCellPoint<vector>> interpolator_;
+
+        // Step results and counters
+
+            vector stepParticleImpulse_;
+            label stepSubSteps_;
+            label stepExited_;
+            scalar stepWallTime_;
+            scalar stepMaxRe_;
+            label gasSteps_;
+            label walkMoves_;
+            label globalSearches_;
+            label injectionSearches_;
+            label outsideKept_;
+            scalar totalWallTime_;
+            scalar totalSimulatedTime_;
+            vector totalParticleImpulse_;
+            scalar maxBalanceError_;
+
+
+    // Private Member Functions
+
+        //- Builds the core from the mesh and the dictionary
+        void construct(const vector& g);
+
+        //- Reads the adapter and core state of the start time, if present
+        void readState();
+
+        //- Cell of point x from the walk starting in celli (see Description)
+        label locate(const point& x, label celli);
+
+        //- The drag callback of every sub-step
+        void computeDrag();
+
+        //- Writes the lagrangian cloud of the current time
+        void writeLagrangian() const;
+
+        //- Writes the restart state of the current time
+        void writeState() const;
+
+
+public:
+
+    //- Runtime type information
+    ClassName("demCloud");
+
+
+    // Constructors
+
+        //- Construct from the gas velocity, density [kg/m^3], dynamic
+        //  viscosity [Pa s] and gravity [m/s^2]
+        demCloud
+        (
+            const volVectorField& U,
+            const scalar rhoGas,
+            const scalar muGas,
+            const vector& g
+        );
+
+        //- No copy
+        demCloud(const demCloud&) = delete;
+        void operator=(const demCloud&) = delete;
+
+
+    //- Destructor
+    ~demCloud();
+
+
+    // Member Functions
+
+        //- True if the case has constant/cloudProperties
+        static bool present(const fvMesh& mesh);
+
+        const word& name() const
+        {
+            return cloudName_;
+        }
+
+        couplingType coupling() const
+        {
+            return coupling_;
+        }
+
+        //- Advances the particles over the current gas step (time().deltaT())
+        void evolve();
+
+        //- Sets S = particles' drag impulse/(dt V) of the last evolve()
+        //  (zero for oneWay/none) and logs the momentum balance
+        void setMomentumSource(volVectorField& S);
+
+        //- Writes the cloud and the restart state at write times
+        void write() const;
+
+        //- Logs the run summary
+        void writeSummary() const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

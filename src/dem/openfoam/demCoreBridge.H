@@ -1,0 +1,234 @@
+/*---------------------------------------------------------------------------*\
+    pneuBend: CFD-DEM of dilute pneumatic conveying through pipe bends
+-------------------------------------------------------------------------------
+Class
+    pneuBend::coupling::DEMCore
+
+Description
+    A narrow, plain C++11 facade over the C++17 DEM core (pneuBendDEM::DEMSystem).
+
+    Why: OpenFOAM v1912's headers are tested at -std=c++11 (wmake's default)
+    and give a deprecation warning (std::iterator in labelRange.H) at
+    -std=c++17, while the DEM core is C++17 and may use C++17 in its public
+    headers.  This header includes neither: it uses only the standard library
+    and plain arrays.  Its implementation, demCoreBridge.cpp, is the only file
+    that includes the core's headers; Make/options compiles that one file at
+    -std=c++17 and it includes no OpenFOAM header, so no warning needs to be
+    silenced anywhere.  Everything OpenFOAM-side (demCloud) talks to the core
+    through this class.
+
+    Particle data are exposed as read-only views (stride 3 for vectors) that
+    stay valid until the next step() or particle removal.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef pneuBendDemCoreBridge_H
+#define pneuBendDemCoreBridge_H
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace pneuBend
+{
+namespace coupling
+{
+
+//- Bad input detected by the core: parameter name and message
+class CoreError
+:
+    public std::runtime_error
+{
+    std::string parameter_;
+
+public:
+
+    CoreError(const std::string& parameter, const std::string& message)
+    :
+        std::runtime_error(message),
+        parameter_(parameter)
+    {}
+
+    const std::string& parameter() const
+    {
+        return parameter_;
+    }
+};
+
+
+struct ElasticData
+{
+    double shearModulus;
+    double poissonRatio;
+};
+
+struct PairData
+{
+    double restitution;
+    double slidingFriction;
+    double rollingFriction;
+};
+
+//- Everything needed to construct the core (materials, models)
+struct CoreSettings
+{
+    double gravity[3];
+    double skin;
+    std::string normalTangentialModel;
+    std::string rollingModel;
+    double particleDensity;
+    ElasticData particleElastic;
+    ElasticData wallElastic;
+    PairData particleParticle;
+    PairData particleWall;
+};
+
+//- Polygon faces: points (x y z flattened), faces (point labels), patch of each face
+struct FaceSet
+{
+    std::vector<double> points;
+    std::vector<std::vector<int>> faces;
+    std::vector<int> facePatch;
+};
+
+//- Injection at a set of faces whose normals point out of the domain
+struct InjectionData
+{
+    std::string sizeType;       // fixed | uniform | truncatedNormal
+    double radius;              // fixed
+    double minRadius;           // uniform, truncatedNormal
+    double maxRadius;
+    double meanRadius;          // truncatedNormal
+    double standardDeviation;   // truncatedNormal
+    double massFlowRate;        // [kg/s]
+    double velocity[3];
+    double startTime;           // core time [s]
+    std::uint64_t seed;
+};
+
+//- A particle removed during the last steps (exited or lost)
+struct RemovedData
+{
+    std::uint64_t id;
+    double position[3];
+    double velocity[3];
+    double mass;
+    double impulse[3];          // external impulse since the last reset [N s]
+    int outlet;                 // -1: lost
+    std::string reason;
+};
+
+struct AccountData
+{
+    std::uint64_t injectedCount, exitedCount, lostCount, inDomainCount;
+    double injectedMass, exitedMass, lostMass, inDomainMass;
+};
+
+struct TimeStepData
+{
+    int status;                 // 0 ok, 1 warning, 2 error
+    double rayleighTime;
+    double rayleighRatio;
+    double contactTime;
+    double stepsPerContact;
+    std::string message;
+};
+
+
+class DEMCore
+{
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+
+public:
+
+    //- Construct with materials; throws CoreError for bad values
+    explicit DEMCore(const CoreSettings& settings);
+
+    ~DEMCore();
+
+    DEMCore(const DEMCore&) = delete;
+    DEMCore& operator=(const DEMCore&) = delete;
+
+
+    // Configuration (before the first step)
+
+        //- Wall faces (normals out of the fluid, OpenFOAM convention)
+        void addWalls(const FaceSet& faces);
+
+        //- Outlet plane from planar patch faces
+        void addOutlet(const std::string& name, const FaceSet& faces);
+
+        //- Injector at planar patch faces
+        void addInjector
+        (
+            const std::string& name,
+            const InjectionData& data,
+            const FaceSet& faces
+        );
+
+        //- Called every step after the drift and before the contact forces;
+        //  must fill externalForces() for all particles
+        void setForceCallback(const std::function<void(double)>& callback);
+
+
+    // Running
+
+        void step(double dt);
+
+        double time() const;
+
+        std::uint64_t stepCount() const;
+
+
+    // Particle views (valid until the next step)
+
+        std::size_t size() const;
+        const std::uint64_t* ids() const;
+        const double* positions() const;
+        const double* velocities() const;
+        const double* angularVelocities() const;
+        const double* radii() const;
+        const double* masses() const;
+        const double* externalImpulses() const;
+        double* externalForces();
+
+        void resetExternalImpulse();
+
+        std::vector<RemovedData> takeRemoved();
+
+
+    // Diagnostics
+
+        AccountData account() const;
+
+        //- True if healthy; otherwise summary holds the problems
+        bool checkState(std::string& summary) const;
+
+        TimeStepData checkTimeStep(double dt, double maxImpactSpeed) const;
+
+        std::size_t wallFacetCount() const;
+
+        //- Smallest and largest radius the injector can create
+        double minInjectableRadius() const;
+        double maxInjectableRadius() const;
+
+
+    // State (full precision text)
+
+        std::string writeState() const;
+
+        void readState(const std::string& state);
+};
+
+
+} // End namespace coupling
+} // End namespace pneuBend
+
+#endif
+
+// ************************************************************************* //

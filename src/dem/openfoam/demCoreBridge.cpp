@@ -1,0 +1,387 @@
+// pneuBend: implementation of the plain C++ facade over the DEM core.
+// Compiled at -std=c++17 (see Make/options); includes no OpenFOAM header.
+
+#include "demCoreBridge.H"
+
+#include "pneuBendDEM/DEMSystem.hpp"
+
+#include <map>
+#include <sstream>
+
+namespace pneuBend
+{
+namespace coupling
+{
+
+namespace
+{
+
+using dem::Vec3;
+
+static_assert(sizeof(Vec3) == 3*sizeof(double), "Vec3 must be three packed doubles");
+
+// Flat view of a vector of Vec3 (nullptr when empty)
+double* flat(std::vector<Vec3>& v)
+{
+    return v.empty() ? nullptr : v.front().data();
+}
+
+std::vector<Vec3> toPoints(const FaceSet& faces)
+{
+    std::vector<Vec3> points(faces.points.size()/3);
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+        points[i] = Vec3(faces.points[3*i], faces.points[3*i + 1], faces.points[3*i + 2]);
+    }
+    return points;
+}
+
+// Runs f, translating the core's InvalidParameter into CoreError
+template<class F>
+auto guarded(F&& f) -> decltype(f())
+{
+    try
+    {
+        return f();
+    }
+    catch (const dem::InvalidParameter& e)
+    {
+        throw CoreError(e.parameter(), e.what());
+    }
+}
+
+dem::InteractionProperties toInteraction(const PairData& d)
+{
+    dem::InteractionProperties p;
+    p.restitution = d.restitution;
+    p.slidingFriction = d.slidingFriction;
+    p.rollingFriction = d.rollingFriction;
+    return p;
+}
+
+dem::ElasticMaterial toElastic(const ElasticData& d)
+{
+    dem::ElasticMaterial m;
+    m.shearModulus = d.shearModulus;
+    m.poissonRatio = d.poissonRatio;
+    return m;
+}
+
+} // namespace
+
+
+struct DEMCore::Impl
+{
+    dem::DEMSystem system;
+    int particleMaterial = 0;
+    int wallMaterial = 0;
+    bool finalised = false;
+
+    explicit Impl(const dem::DEMSettings& s) : system(s) {}
+
+    void finalise()
+    {
+        if (!finalised)
+        {
+            system.materials().finalise();
+            finalised = true;
+        }
+    }
+};
+
+
+DEMCore::DEMCore(const CoreSettings& s)
+{
+    guarded([&]() {
+        dem::DEMSettings settings;
+        settings.gravity = Vec3(s.gravity[0], s.gravity[1], s.gravity[2]);
+        settings.skin = s.skin;
+        settings.contactModel.normalTangential = dem::normalTangentialModelByName(s.normalTangentialModel);
+        settings.contactModel.rolling = dem::rollingModelByName(s.rollingModel);
+        settings.validate();
+        impl_.reset(new Impl(settings));
+
+        dem::ParticleMaterial particle;
+        particle.name = "particle";
+        particle.density = s.particleDensity;
+        particle.elastic = toElastic(s.particleElastic);
+        particle.validate("particle");
+        dem::ElasticMaterial wall = toElastic(s.wallElastic);
+        wall.validate("wall");
+
+        auto& table = impl_->system.materials();
+        impl_->particleMaterial = table.addParticleMaterial(particle);
+        impl_->wallMaterial = table.addWallMaterial("wall", wall);
+        const dem::InteractionProperties pp = toInteraction(s.particleParticle);
+        const dem::InteractionProperties pw = toInteraction(s.particleWall);
+        pp.validate("particleParticle");
+        pw.validate("particleWall");
+        table.setParticleParticle(impl_->particleMaterial, impl_->particleMaterial, pp);
+        table.setParticleWall(impl_->particleMaterial, impl_->wallMaterial, pw);
+        return 0;
+    });
+}
+
+
+DEMCore::~DEMCore() = default;
+
+
+void DEMCore::addWalls(const FaceSet& faces)
+{
+    guarded([&]() {
+        impl_->system.walls().addSurface(toPoints(faces), faces.faces, faces.facePatch, true);
+        for (int patch : faces.facePatch)
+        {
+            impl_->system.setPatchWallMaterial(patch, impl_->wallMaterial);
+        }
+        impl_->system.wallsChanged();
+        return 0;
+    });
+}
+
+
+void DEMCore::addOutlet(const std::string& name, const FaceSet& faces)
+{
+    guarded([&]() {
+        impl_->system.addOutlet(dem::Outlet::fromFaces(name, toPoints(faces), faces.faces, true));
+        return 0;
+    });
+}
+
+
+void DEMCore::addInjector(const std::string& name, const InjectionData& d, const FaceSet& faces)
+{
+    guarded([&]() {
+        impl_->finalise();
+        std::map<std::string, double> parameters;
+        if (d.sizeType == "fixed")
+        {
+            parameters["radius"] = d.radius;
+        }
+        else if (d.sizeType == "uniform")
+        {
+            parameters["minRadius"] = d.minRadius;
+            parameters["maxRadius"] = d.maxRadius;
+        }
+        else
+        {
+            parameters["meanRadius"] = d.meanRadius;
+            parameters["standardDeviation"] = d.standardDeviation;
+            parameters["minRadius"] = d.minRadius;
+            parameters["maxRadius"] = d.maxRadius;
+        }
+        const dem::SizeDistribution sizes = dem::SizeDistribution::byName(d.sizeType, parameters);
+
+        dem::InjectorSettings settings;
+        settings.name = name;
+        settings.massFlowRate = d.massFlowRate;
+        settings.velocity = Vec3(d.velocity[0], d.velocity[1], d.velocity[2]);
+        settings.material = impl_->particleMaterial;
+        settings.startTime = d.startTime;
+        settings.seed = d.seed;
+        settings.validate();
+        impl_->system.addInjector
+        (
+            settings,
+            dem::InjectionRegion::fromFaces(toPoints(faces), faces.faces, true),
+            sizes
+        );
+        return 0;
+    });
+}
+
+
+void DEMCore::setForceCallback(const std::function<void(double)>& callback)
+{
+    std::function<void(double)> cb = callback;
+    impl_->system.setExternalForceCallback
+    (
+        [cb](dem::ParticleStore&, double t) { cb(t); }
+    );
+}
+
+
+void DEMCore::step(double dt)
+{
+    impl_->finalise();
+    guarded([&]() { impl_->system.step(dt); return 0; });
+}
+
+
+double DEMCore::time() const
+{
+    return impl_->system.time();
+}
+
+
+std::uint64_t DEMCore::stepCount() const
+{
+    return impl_->system.stepCount();
+}
+
+
+std::size_t DEMCore::size() const
+{
+    return impl_->system.particles().ownedCount();
+}
+
+
+const std::uint64_t* DEMCore::ids() const
+{
+    return impl_->system.particles().id.data();
+}
+
+
+const double* DEMCore::positions() const
+{
+    return flat(impl_->system.particles().position);
+}
+
+
+const double* DEMCore::velocities() const
+{
+    return flat(impl_->system.particles().velocity);
+}
+
+
+const double* DEMCore::angularVelocities() const
+{
+    return flat(impl_->system.particles().angularVelocity);
+}
+
+
+const double* DEMCore::radii() const
+{
+    return impl_->system.particles().radius.data();
+}
+
+
+const double* DEMCore::masses() const
+{
+    return impl_->system.particles().mass.data();
+}
+
+
+const double* DEMCore::externalImpulses() const
+{
+    return flat(impl_->system.particles().externalImpulse);
+}
+
+
+double* DEMCore::externalForces()
+{
+    return flat(impl_->system.particles().externalForce);
+}
+
+
+void DEMCore::resetExternalImpulse()
+{
+    impl_->system.resetExternalImpulse();
+}
+
+
+std::vector<RemovedData> DEMCore::takeRemoved()
+{
+    std::vector<RemovedData> result;
+    for (const dem::RemovedParticle& r : impl_->system.takeRemovedParticles())
+    {
+        RemovedData d;
+        d.id = r.id;
+        for (int k = 0; k < 3; ++k)
+        {
+            d.position[k] = r.position[k];
+            d.velocity[k] = r.velocity[k];
+            d.impulse[k] = r.externalImpulse[k];
+        }
+        d.mass = r.mass;
+        d.outlet = r.outlet;
+        d.reason = r.reason;
+        result.push_back(d);
+    }
+    return result;
+}
+
+
+AccountData DEMCore::account() const
+{
+    const dem::MassAccount a = impl_->system.massAccount();
+    AccountData d;
+    d.injectedCount = a.injectedCount;
+    d.exitedCount = a.exitedCount;
+    d.lostCount = a.lostCount;
+    d.inDomainCount = a.inDomainCount;
+    d.injectedMass = a.injectedMass;
+    d.exitedMass = a.exitedMass;
+    d.lostMass = a.lostMass;
+    d.inDomainMass = a.inDomainMass;
+    return d;
+}
+
+
+bool DEMCore::checkState(std::string& summary) const
+{
+    const dem::StateDiagnosis diagnosis = impl_->system.checkState();
+    summary = diagnosis.healthy ? std::string() : diagnosis.summary();
+    return diagnosis.healthy;
+}
+
+
+TimeStepData DEMCore::checkTimeStep(double dt, double maxImpactSpeed) const
+{
+    impl_->finalise();
+    const dem::TimeStepReport r = guarded([&]() { return impl_->system.checkTimeStep(dt, maxImpactSpeed); });
+    TimeStepData d;
+    d.status =
+        r.status == dem::TimeStepReport::Status::ok ? 0
+      : r.status == dem::TimeStepReport::Status::warning ? 1 : 2;
+    d.rayleighTime = r.rayleighTime;
+    d.rayleighRatio = r.rayleighRatio;
+    d.contactTime = r.contactTime;
+    d.stepsPerContact = r.stepsPerContact;
+    d.message = r.message;
+    return d;
+}
+
+
+std::size_t DEMCore::wallFacetCount() const
+{
+    return impl_->system.walls().facetCount();
+}
+
+
+double DEMCore::minInjectableRadius() const
+{
+    return impl_->system.injectorCount() ? impl_->system.injector(0).sizes().minRadius() : 0.0;
+}
+
+
+double DEMCore::maxInjectableRadius() const
+{
+    return impl_->system.injectorCount() ? impl_->system.injector(0).sizes().maxRadius() : 0.0;
+}
+
+
+std::string DEMCore::writeState() const
+{
+    std::ostringstream os;
+    impl_->system.writeState(os);
+    return os.str();
+}
+
+
+void DEMCore::readState(const std::string& state)
+{
+    impl_->finalise();
+    std::istringstream is(state);
+    try
+    {
+        impl_->system.readState(is);
+    }
+    catch (const std::exception& e)
+    {
+        throw CoreError("demState", e.what());
+    }
+}
+
+} // namespace coupling
+} // namespace pneuBend
