@@ -24,7 +24,7 @@ if (pimple.momentumPredictor())
     (
         UEqn
      ==
-        fvc::reconstruct(phiBodyForces) - fvc::grad(p_rgh)
+        particleBodyForce - fvc::grad(p_rgh)
     );
 
     fvOptions.correct(U);

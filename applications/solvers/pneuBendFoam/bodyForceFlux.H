@@ -3,3 +3,4 @@
 // with one gas density it is balanced exactly by the hydrostatic pressure,
 // p = p_rgh + g.(x - hRef), and p_rgh carries the dynamic part.
 phiBodyForces = -fvc::flux(particleMomentumSource/rhoGas);
+particleBodyForce = fvc::reconstruct(phiBodyForces);

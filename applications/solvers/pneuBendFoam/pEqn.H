@@ -42,7 +42,7 @@ while (pimple.correctNonOrthogonal())
 
         p_rgh.relax();
 
-        U = HbyA + rAU*(fvc::reconstruct(phiBodyForces) - fvc::grad(p_rgh));
+        U = HbyA + rAU*(particleBodyForce - fvc::grad(p_rgh));
         U.correctBoundaryConditions();
         fvOptions.correct(U);
     }
