@@ -16,7 +16,7 @@ mesher=$PNEUBEND_DIR/applications/utilities/pneuBendMesh/pneuBendMesh
 for mesh in blockMesh gmsh; do
     mkdir $mesh
     cp -r "$case/0" "$case/constant" "$case/system" $mesh/
-    rm -f $mesh/system/controlDict.short
+    rm -f $mesh/system/controlDict.short $mesh/constant/cloudProperties*   # gas alone
     (
         cd $mesh
         foamDictionary -entry internalField -set "uniform (11.9 0 0)" 0/U > /dev/null
