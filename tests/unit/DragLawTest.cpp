@@ -1,0 +1,149 @@
+// The gas-particle drag law (pneuBendDEM/DragLaw.hpp) used by the OpenFOAM coupling:
+// both sides of each switch, the terminal settling velocity of the base particle and the
+// velocity relaxation of a Stokes particle integrated by the DEM driver.
+
+#include "TestHelpers.hpp"
+
+#include "pneuBendDEM/DragLaw.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace demTest;
+namespace drag = pneuBend::dem::drag;
+
+namespace {
+
+constexpr double rhoGas = 1.225;   // base case air [kg/m^3]
+constexpr double muGas = 1.8e-5;   // [Pa s]
+constexpr double rhoParticle = 1123.0;
+
+double sphereMass(double radius) { return 4.0 / 3.0 * pi * radius * radius * radius * rhoParticle; }
+
+// |f| for slip speed w along one axis
+double dragMagnitude(double w, double radius)
+{
+    const double u[3] = {w, 0, 0};
+    const double v[3] = {0, 0, 0};
+    double f[3];
+    drag::dragForce(u, v, radius, rhoGas, muGas, f);
+    return f[0];
+}
+
+// Root of m g = f(w) by bisection (f is monotonic in w)
+double terminalVelocity(double radius, double g)
+{
+    const double weight = sphereMass(radius) * g;
+    double lo = 0.0, hi = 100.0;
+    for (int k = 0; k < 200; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (dragMagnitude(mid, radius) < weight ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+} // namespace
+
+// C_D on both sides of Re = 0.5 and Re = 1000 (exact formula values, to round-off).
+TEST(DragLaw, CoefficientBranches)
+{
+    const double eps = 1e-9;
+    EXPECT_NEAR(drag::dragCoefficient(0.5), 48.0, 1e-12);
+    EXPECT_NEAR(drag::dragCoefficient(0.5 + eps), 24.0 * (1.0 + 0.15 * std::pow(0.5, 0.687)) / 0.5, 1e-6);
+    EXPECT_NEAR(drag::dragCoefficient(1000.0), 24.0 * (1.0 + 0.15 * std::pow(1000.0, 0.687)) / 1000.0, 1e-12);
+    EXPECT_DOUBLE_EQ(drag::dragCoefficient(1000.0 + eps), 0.44);
+    EXPECT_DOUBLE_EQ(drag::dragCoefficient(1e5), 0.44);
+    EXPECT_NEAR(drag::dragCoefficient(0.01), 2400.0, 1e-9);
+    // The upper switch is nearly continuous (0.3 %), the Stokes switch jumps by 0.15 * 0.5^0.687
+    EXPECT_NEAR(drag::dragCoefficient(1000.0) / 0.44, 1.0, 5e-3);
+    EXPECT_NEAR(drag::dragCoefficient(0.5 + eps) / drag::dragCoefficient(0.5) - 1.0, 0.15 * std::pow(0.5, 0.687),
+                1e-6);
+}
+
+// The force is 1/2 C_D rho pi R^2 |w| w in each regime, zero at zero slip, along the slip.
+TEST(DragLaw, ForceFormula)
+{
+    const double radius = 1.4e-3;
+    for (double w : {1e-4, 1e-3, 0.5, 5.0, 20.0}) {
+        const double Re = drag::reynoldsNumber(w, radius, rhoGas, muGas);
+        const double expected = 0.5 * drag::dragCoefficient(Re) * rhoGas * pi * radius * radius * w * w;
+        EXPECT_NEAR(dragMagnitude(w, radius), expected, 1e-12 * expected) << "w = " << w << ", Re = " << Re;
+    }
+    const double u[3] = {1.0, 2.0, -3.0};
+    double f[3] = {1, 1, 1};
+    drag::dragForce(u, u, radius, rhoGas, muGas, f);
+    EXPECT_EQ(f[0], 0.0);
+    EXPECT_EQ(f[1], 0.0);
+    EXPECT_EQ(f[2], 0.0);
+    const double v[3] = {0.0, 0.0, 0.0};
+    double Re = 0.0;
+    drag::dragForce(u, v, radius, rhoGas, muGas, f, &Re);
+    EXPECT_NEAR(f[1] / f[0], 2.0, 1e-14);
+    EXPECT_NEAR(f[2] / f[0], -3.0, 1e-14);
+    EXPECT_NEAR(Re, rhoGas * 2 * radius * std::sqrt(14.0) / muGas, 1e-9 * Re);
+}
+
+// Base particle (R = 1.4 mm, rho = 1123) falling in still air: the DEM driver with the drag
+// as external force reaches the root of m g = f(w), about 8.7 m/s (Newton regime,
+// Re ~ 1700). Tolerance: the analytic root to 1e-4 (after 8 s = 9 relaxation times
+// v_t/g, the remaining approach exp(-9) ~ 1e-4 is below it), 8.7 to 1 %.
+TEST(DragLaw, TerminalSettlingVelocity)
+{
+    const double radius = 1.4e-3, g = 9.81;
+    const double vt = terminalVelocity(radius, g);
+    EXPECT_NEAR(vt, 8.7, 0.087);
+
+    DEMSystem dem(settingsWithGravity(Vec3(0, -g, 0)));
+    setMaterials(dem, baseCase::particleParticle(), baseCase::particleWall());
+    ParticleInit init;
+    init.radius = radius;
+    dem.addParticle(init);
+    dem.setExternalForceFunctor([](const ParticleStore& p, std::size_t i, double) {
+        const double u[3] = {0, 0, 0};
+        double f[3];
+        drag::dragForce(u, p.velocity[i].data(), p.radius[i], rhoGas, muGas, f);
+        return Vec3(f[0], f[1], f[2]);
+    });
+    dem.run(1e-4, 80000);
+    const double speed = -dem.particles().velocity[0].y();
+    EXPECT_NEAR(speed / vt, 1.0, 1e-4) << "DEM " << speed << " m/s, balance " << vt << " m/s";
+}
+
+// A 20 um particle released at rest in a 0.1 m/s stream (Re < 0.27: Stokes throughout)
+// relaxes as v = u (1 - exp(-t/tau)), tau = rho_p D^2/(18 mu) = 5.5 ms. The DEM driver
+// evaluates the external force at the half-step velocity (velocity Verlet as used for the
+// contact damping), i.e. the drag lags by dt/2: the velocity error is
+// dt/(2 tau) * t/tau exp(-t/tau) u, largest at t = tau: u dt/(2 e tau) = 3.3e-4 u for
+// dt = tau/550. Checked: the error is below 1.1 times that bound and above 0.9 times it
+// (the scheme is what the analysis says). For the coupling, dt = 1e-6 s against
+// tau >= 0.1 s gives 2e-6 u. The integrated external impulse equals the momentum gained
+// (no other force) to round-off.
+TEST(DragLaw, StokesVelocityRelaxation)
+{
+    const double radius = 20e-6, U = 0.1;
+    const double tau = rhoParticle * 4 * radius * radius / (18 * muGas);
+    DEMSystem dem(settingsWithGravity(Vec3::Zero()));
+    setMaterials(dem, baseCase::particleParticle(), baseCase::particleWall());
+    ParticleInit init;
+    init.radius = radius;
+    dem.addParticle(init);
+    dem.setExternalForceFunctor([U](const ParticleStore& p, std::size_t i, double) {
+        const double u[3] = {U, 0, 0};
+        double f[3];
+        drag::dragForce(u, p.velocity[i].data(), p.radius[i], rhoGas, muGas, f);
+        return Vec3(f[0], f[1], f[2]);
+    });
+    const double dt = tau / 550.0;
+    double maxError = 0.0;
+    for (int k = 1; k <= 2750; ++k) {
+        dem.step(dt);
+        const double exact = U * (1.0 - std::exp(-dem.time() / tau));
+        maxError = std::max(maxError, std::abs(dem.particles().velocity[0].x() - exact));
+    }
+    const double bound = U * dt / (2.0 * std::exp(1.0) * tau);
+    EXPECT_LT(maxError, 1.1 * bound);
+    EXPECT_GT(maxError, 0.9 * bound);
+    const double momentum = dem.particles().mass[0] * dem.particles().velocity[0].x();
+    EXPECT_NEAR(dem.particles().externalImpulse[0].x(), momentum, 1e-12 * momentum);
+}
