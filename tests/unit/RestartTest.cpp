@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <sstream>
 
 using namespace demTest;
@@ -35,8 +36,13 @@ TEST(Restart, ContinuedRunIsBitwiseIdentical)
     DEMSystem reference(settingsWithGravity(Vec3(0, -9.81, 0)));
     configure(reference);
     reference.run(dt, firstLeg);
+    // Write right after an injection, when particles are appended to the lists (the
+    // harder case: the reader must reproduce the appended order).
+    for (int k = 0; k < 5000 && reference.neighbourList().appendedSinceBuild() == 0; ++k) reference.step(dt);
     std::stringstream state;
     reference.writeState(state);
+    // Particles appended to the lists since the last build are re-appended on reading.
+    EXPECT_GT(reference.neighbourList().appendedSinceBuild(), 0u);
     reference.run(dt, secondLeg);
 
     DEMSystem restarted(settingsWithGravity(Vec3(0, -9.81, 0)));

@@ -115,7 +115,7 @@ int main(int argc, char** argv)
 
     DEMSettings settings;
     settings.gravity = Vec3(0, -9.81, 0);
-    settings.skin = 0.4e-3;
+    settings.skin = argument(argc, argv, "--skin", 0.4e-3);
     settings.reserveParticles = 20000;
     DEMSystem dem(settings);
     dem.materials().addParticleMaterial(baseCase::particleMaterial());

@@ -74,20 +74,35 @@ std::size_t DEMSystem::addInjector(const InjectorSettings& settings, const Injec
 
 ParticleId DEMSystem::addParticle(const ParticleInit& init)
 {
+    return addParticleInternal(init, false);
+}
+
+ParticleId DEMSystem::addParticleInternal(const ParticleInit& init, bool duringStep)
+{
     if (init.material < 0 || init.material >= materials_.particleMaterialCount()) {
         throw InvalidParameter("particle.material", init.material,
                                "[0, " + std::to_string(materials_.particleMaterialCount()) + ")");
     }
-    captureHistories();
+    if (init.radius + settings_.skin > wallGridReach_) wallGridReach_ = 0.0;
+    // Append to the live lists when possible (no pending rebuild, indices unchanged).
+    const bool canAppend = !needsRebuild_ && !historiesCaptured_ && particles_.ghostCount() == 0 &&
+                           wallGridReach_ > 0.0 && wallCandidateStart_.size() == particles_.ownedCount() + 1;
+    if (!canAppend) captureHistories();
     const ParticleId id = nextId_++;
     const std::size_t index =
         particles_.addOwned(id, init, materials_.particleMaterial(init.material).density);
     account_.injectedCount += 1;
     account_.injectedMass += particles_.mass[index];
-    needsRebuild_ = true;
-    forcesValid_ = false;
-    if (init.radius + settings_.skin > wallGridReach_) wallGridReach_ = 0.0;
     largestRadius_ = std::max(largestRadius_, init.radius);
+    if (canAppend && neighbours_.addParticle(particles_, index)) {
+        if (walls_.hasSearchGrid()) {
+            walls_.candidateFacets(particles_.referencePosition[index], init.radius + settings_.skin, wallCandidates_);
+        }
+        wallCandidateStart_.push_back(static_cast<std::uint32_t>(wallCandidates_.size()));
+    } else {
+        needsRebuild_ = true;
+    }
+    if (!duringStep) forcesValid_ = false;
     return id;
 }
 
@@ -191,7 +206,7 @@ void DEMSystem::spatialSort()
     particles_.permuteOwned(order);
 }
 
-void DEMSystem::rebuildNeighbours(bool fromReferencePositions)
+void DEMSystem::rebuildNeighbours(bool fromReferencePositions, std::size_t appendedCount)
 {
     captureHistories();
     if (!fromReferencePositions) {
@@ -202,22 +217,35 @@ void DEMSystem::rebuildNeighbours(bool fromReferencePositions)
             spatialSort();
         }
         std::copy(particles_.position.begin(), particles_.position.end(), particles_.referencePosition.begin());
+        appendedCount = 0;
     }
-    neighbours_.build(particles_, pendingHistories_);
-    pendingHistories_.clear();
-    historiesCaptured_ = false;
-
+    // (Restart: the last `appendedCount` particles were appended after the writing run's
+    // last build; bin the others and append these in order to reproduce its lists.)
     const std::size_t n = particles_.ownedCount();
-    wallCandidateStart_.assign(n + 1, 0);
+    const std::size_t binned = n - std::min(appendedCount, n);
+    neighbours_.build(particles_, appendedCount ? std::vector<PairHistory>{} : pendingHistories_,
+                      appendedCount ? binned : particles_.size());
+    wallCandidateStart_.assign(binned + 1, 0);
     wallCandidates_.clear();
-    if (walls_.hasSearchGrid()) {
-        for (std::size_t i = 0; i < n; ++i) {
-            wallCandidateStart_[i] = static_cast<std::uint32_t>(wallCandidates_.size());
+    auto addWallCandidates = [this](std::size_t i) {
+        if (walls_.hasSearchGrid()) {
             walls_.candidateFacets(particles_.referencePosition[i], particles_.radius[i] + settings_.skin,
                                    wallCandidates_);
         }
-        wallCandidateStart_[n] = static_cast<std::uint32_t>(wallCandidates_.size());
+    };
+    for (std::size_t i = 0; i < binned; ++i) {
+        wallCandidateStart_[i] = static_cast<std::uint32_t>(wallCandidates_.size());
+        addWallCandidates(i);
     }
+    wallCandidateStart_[binned] = static_cast<std::uint32_t>(wallCandidates_.size());
+    for (std::size_t i = binned; i < n; ++i) {
+        neighbours_.addParticle(particles_, i);
+        addWallCandidates(i);
+        wallCandidateStart_.push_back(static_cast<std::uint32_t>(wallCandidates_.size()));
+    }
+    if (appendedCount) neighbours_.applyHistories(particles_, pendingHistories_);
+    pendingHistories_.clear();
+    historiesCaptured_ = false;
     needsRebuild_ = false;
 }
 
@@ -341,7 +369,7 @@ void DEMSystem::injectParticles(double dt)
             return true;
         };
         injector.inject(time_, dt, isFree, createdBuffer_);
-        for (const ParticleInit& init : createdBuffer_) addParticle(init);
+        for (const ParticleInit& init : createdBuffer_) addParticleInternal(init, true);
         createdBuffer_.clear();
     }
 }
@@ -362,11 +390,12 @@ void DEMSystem::step(double dt)
     const double maxDisplacementSquared = drift(dt);
     time_ += dt;
     ++stepCount_;
-    removeLeavers();
+    const double halfSkin = 0.5 * settings_.skin;
+    const bool rebuildDue = needsRebuild_ || maxDisplacementSquared > halfSkin * halfSkin;
+    if (rebuildDue) removeLeavers();
     injectParticles(dt);
     ensureWallGrid(maxParticleRadius());
-    const double halfSkin = 0.5 * settings_.skin;
-    if (needsRebuild_ || maxDisplacementSquared > halfSkin * halfSkin) rebuildNeighbours(false);
+    if (rebuildDue || needsRebuild_) rebuildNeighbours(false);
     if (externalForce_) externalForce_(particles_, time_);
     computeForces(dt, settings_.recordContactStatistics);
     kick(halfStep);
@@ -732,15 +761,15 @@ TimeStepReport DEMSystem::checkTimeStep(double dt, double maxImpactSpeed) const
 {
     MaterialPairTable table = materials_;
     if (!table.finalised()) table.finalise();
+    // Keep the worst report: higher status first, then fewer steps per contact.
     TimeStepReport worst;
     bool first = true;
     auto consider = [&](double radius, int material) {
-        TimeStepReport report = dem::checkTimeStep(dt, radius, material, table, maxImpactSpeed);
-        if (first || report.rayleighRatio > worst.rayleighRatio || report.stepsPerContact < worst.stepsPerContact ||
-            report.status > worst.status) {
-            if (first || report.status >= worst.status) worst = report;
-            first = false;
-        }
+        const TimeStepReport report = dem::checkTimeStep(dt, radius, material, table, maxImpactSpeed);
+        const bool worse = report.status != worst.status ? report.status > worst.status
+                                                          : report.stepsPerContact < worst.stepsPerContact;
+        if (first || worse) worst = report;
+        first = false;
     };
     for (std::size_t i = 0; i < particles_.ownedCount(); ++i) consider(particles_.radius[i], particles_.material[i]);
     for (const auto& injector : injectors_) consider(injector->sizes().minRadius(), injector->settings().material);

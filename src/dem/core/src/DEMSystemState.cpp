@@ -45,7 +45,7 @@ void DEMSystem::writeState(std::ostream& out) const
     out << stateMagic << ' ' << stateVersion << '\n';
     out << "time " << time_ << ' ' << stepCount_ << ' ' << nextId_ << ' ' << rebuildCounter_ << ' '
         << needsRebuild_ << ' ' << forcesValid_ << '\n';
-    out << "largestRadius " << largestRadius_ << '\n';
+    out << "largestRadius " << largestRadius_ << ' ' << neighbours_.appendedSinceBuild() << '\n';
     out << "account " << account_.injectedCount << ' ' << account_.injectedMass << ' ' << account_.exitedCount << ' '
         << account_.exitedMass << ' ' << account_.lostCount << ' ' << account_.lostMass << '\n';
     out << "outlets " << outlets_.size() << '\n';
@@ -98,7 +98,8 @@ void DEMSystem::readState(std::istream& in)
     in >> time_ >> stepCount_ >> nextId_ >> rebuildCounter_ >> needsRebuild_ >> forcesValid_;
     double largestRadius = 0.0;
     expectKeyword(in, "largestRadius");
-    in >> largestRadius;
+    std::size_t appendedSinceBuild = 0;
+    in >> largestRadius >> appendedSinceBuild;
     expectKeyword(in, "account");
     in >> account_.injectedCount >> account_.injectedMass >> account_.exitedCount >> account_.exitedMass >>
         account_.lostCount >> account_.lostMass;
@@ -163,7 +164,7 @@ void DEMSystem::readState(std::istream& in)
     // Rebuild the lists exactly as the writing run had them (from referencePosition).
     pendingHistories_ = histories;
     historiesCaptured_ = true;
-    rebuildNeighbours(true);
+    rebuildNeighbours(true, appendedSinceBuild);
     needsRebuild_ = pendingRebuild;
     removed_.clear();
     flaggedLost_.clear();

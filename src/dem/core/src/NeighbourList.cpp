@@ -47,16 +47,24 @@ void NeighbourList::build(const ParticleStore& particles)
     build(particles, histories);
 }
 
-void NeighbourList::build(const ParticleStore& particles, const std::vector<PairHistory>& histories)
+void NeighbourList::build(const ParticleStore& particles, const std::vector<PairHistory>& histories,
+                          std::size_t binnedCount)
 {
-    buildPairs(particles);
+    buildPairs(particles, std::min(binnedCount, particles.size()));
     applyHistories(particles, histories);
     ++buildCount_;
 }
 
-void NeighbourList::buildPairs(const ParticleStore& particles)
+void NeighbourList::buildPairs(const ParticleStore& particles, std::size_t binnedCount)
 {
-    const std::size_t n = particles.size();
+    // Reset the cells used by the previous build (kept for addParticle()).
+    for (std::size_t k = 0; k < builtParticleCount_ && k < cellOfParticle_.size(); ++k) {
+        const std::size_t cell = static_cast<std::size_t>(cellOfParticle_[k]);
+        if (cell < cellHead_.size()) cellHead_[cell] = -1;
+    }
+    builtParticleCount_ = 0;
+    addedSinceBuild_.clear();
+    const std::size_t n = binnedCount;
     pairs_.clear();
     firstPairOfParticle_.assign(n + 1, 0);
     cellOfParticle_.resize(n);
@@ -138,9 +146,56 @@ void NeighbourList::buildPairs(const ParticleStore& particles)
         }
     }
     firstPairOfParticle_[n] = pairs_.size();
-    for (std::size_t k = 0; k < n; ++k) {
-        cellHead_[static_cast<std::size_t>(cellOfParticle_[k])] = -1;
+    gridLower_ = lower;
+    cellsX_ = nx;
+    cellsY_ = ny;
+    cellsZ_ = nz;
+    builtParticleCount_ = n;
+    builtMaxRadius_ = maxRadius;
+}
+
+bool NeighbourList::addParticle(const ParticleStore& particles, std::size_t index)
+{
+    if (builtParticleCount_ == 0 || index != builtParticleCount_ + addedSinceBuild_.size() ||
+        index >= particles.size()) {
+        return false;
     }
+    // The 27 cells cover r_new + r_j + skin only if r_new <= cell - r_max(build) - skin.
+    if (particles.radius[index] > cellSize_ - builtMaxRadius_ - skin_) return false;
+    const std::vector<Vec3>& x = particles.referencePosition;
+    const Vec3& position = x[index];
+    const double reachNew = particles.radius[index] + skin_;
+    auto addIfNear = [&](std::size_t j) {
+        const double reach = reachNew + particles.radius[j];
+        if ((x[j] - position).squaredNorm() < reach * reach) {
+            ParticlePair pair;
+            pair.first = static_cast<std::uint32_t>(j);
+            pair.second = static_cast<std::uint32_t>(index);
+            pairs_.push_back(pair);
+        }
+    };
+    const double inverseCell = 1.0 / cellSize_;
+    auto cellCoordinate = [&](double value, double origin, std::int64_t cells) {
+        const double c = (value - origin) * inverseCell;
+        if (!(c > 0.0)) return std::int64_t(0);  // clamping keeps the 27-cell search complete
+        return std::min(static_cast<std::int64_t>(c), cells - 1);
+    };
+    const std::int64_t cx = cellCoordinate(position.x(), gridLower_.x(), cellsX_);
+    const std::int64_t cy = cellCoordinate(position.y(), gridLower_.y(), cellsY_);
+    const std::int64_t cz = cellCoordinate(position.z(), gridLower_.z(), cellsZ_);
+    for (std::int64_t z = std::max<std::int64_t>(cz - 1, 0); z <= std::min(cz + 1, cellsZ_ - 1); ++z) {
+        for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= std::min(cy + 1, cellsY_ - 1); ++y) {
+            for (std::int64_t xc = std::max<std::int64_t>(cx - 1, 0); xc <= std::min(cx + 1, cellsX_ - 1); ++xc) {
+                for (std::int64_t j = cellHead_[static_cast<std::size_t>((z * cellsY_ + y) * cellsX_ + xc)]; j >= 0;
+                     j = nextInCell_[static_cast<std::size_t>(j)]) {
+                    addIfNear(static_cast<std::size_t>(j));
+                }
+            }
+        }
+    }
+    for (std::size_t j : addedSinceBuild_) addIfNear(j);
+    addedSinceBuild_.push_back(index);
+    return true;
 }
 
 void NeighbourList::applyHistories(const ParticleStore& particles, const std::vector<PairHistory>& histories)
@@ -153,16 +208,24 @@ void NeighbourList::applyHistories(const ParticleStore& particles, const std::ve
         }
         const std::size_t first = static_cast<std::size_t>(std::min(a, b));
         const std::size_t second = static_cast<std::size_t>(std::max(a, b));
-        for (std::size_t k = firstPairOfParticle_[first]; k < firstPairOfParticle_[first + 1]; ++k) {
-            if (pairs_[k].second == second) {
-                pairs_[k].inContact = true;
-                // The history is a vector, independent of the pair's orientation only up to
-                // sign: it is stored for the force on `first` (normal from second to first).
-                pairs_[k].tangentialDisplacement =
-                    (static_cast<std::size_t>(a) == first) ? history.tangentialDisplacement
-                                                           : Vec3(-history.tangentialDisplacement);
-                break;
+        // The history is stored for the force on `first` (normal from second to first):
+        // its sign flips with the pair's orientation.
+        const Vec3 displacement = (static_cast<std::size_t>(a) == first) ? history.tangentialDisplacement
+                                                                         : Vec3(-history.tangentialDisplacement);
+        auto apply = [&](std::size_t begin, std::size_t end) {
+            for (std::size_t k = begin; k < end; ++k) {
+                if (pairs_[k].first == first && pairs_[k].second == second) {
+                    pairs_[k].inContact = true;
+                    pairs_[k].tangentialDisplacement = displacement;
+                    return true;
+                }
             }
+            return false;
+        };
+        if (first < builtParticleCount_ && second < builtParticleCount_) {
+            apply(firstPairOfParticle_[first], firstPairOfParticle_[first + 1]);
+        } else {
+            apply(firstPairOfParticle_[builtParticleCount_], pairs_.size());  // appended pairs
         }
     }
 }

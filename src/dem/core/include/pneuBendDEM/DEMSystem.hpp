@@ -21,9 +21,13 @@
 //      resistance (CDT) reduces |w| by at most |w| (no reversal within a step);
 //      externalImpulse += F_ext dt/2
 //   2. x += v dt; track the largest displacement since the last neighbour build
-//   3. remove particles that left through an outlet (exited) or left the wall box (lost)
-//   4. injection (by mass)
-//   5. rebuild neighbour/wall candidate lists if a particle moved > skin/2 or the set changed
+//   3. if a neighbour rebuild is due (a particle moved > skin/2 since the last one):
+//      remove particles whose centre crossed an outlet (exited) or left the wall box
+//      (lost). Removal is thus deferred to the next rebuild, i.e. a removed centre is at
+//      most skin/2 beyond the outlet; this avoids a rebuild per removed particle.
+//   4. injection (by mass); new particles are appended to the pair and wall lists
+//      without a rebuild
+//   5. rebuild neighbour/wall candidate lists if due or the particle set changed
 //   6. external-force callback (F_ext at the new positions, half-step velocities)
 //   7. contact forces (pairs and walls), statistics; particles found behind a wall face
 //      are flagged
@@ -173,13 +177,14 @@ private:
     void prepare();
     void ensureWallGrid(double maxRadius);
     void captureHistories();
-    void rebuildNeighbours(bool fromReferencePositions);
+    void rebuildNeighbours(bool fromReferencePositions, std::size_t appendedCount = 0);
     void spatialSort();
     void kick(double halfStep);
     double drift(double dt);
     void removeLeavers();
     void removeParticle(std::size_t index, int outlet, const std::string& reason);
     void injectParticles(double dt);
+    ParticleId addParticleInternal(const ParticleInit& init, bool duringStep);
     void computeForces(double tangentialIncrementTime, bool record);
     template <RollingModel rolling, bool record>
     void pairForces(double tangentialIncrementTime);

@@ -43,8 +43,21 @@ public:
     /// Rebuilds the pair list from particles.referencePosition (all particles, ghosts
     /// included), transferring the contact history of the previous list.
     void build(const ParticleStore& particles);
-    /// Rebuilds and sets the contact history from `histories` instead (restart).
-    void build(const ParticleStore& particles, const std::vector<PairHistory>& histories);
+    /// Rebuilds and sets the contact history from `histories` instead (restart). Only the
+    /// first `binnedCount` particles are binned (default all); the others must then be
+    /// appended with addParticle() in index order, and applyHistories() called.
+    void build(const ParticleStore& particles, const std::vector<PairHistory>& histories,
+               std::size_t binnedCount = static_cast<std::size_t>(-1));
+    /// Sets the contact history of listed pairs from id-keyed histories.
+    void applyHistories(const ParticleStore& particles, const std::vector<PairHistory>& histories);
+    /// Particles appended with addParticle() since the last build.
+    std::size_t appendedSinceBuild() const { return addedSinceBuild_.size(); }
+
+    /// Adds the pairs of a particle appended to `particles` (index = last) since the last
+    /// build, without a rebuild: uses the cell grid of the last build (reference
+    /// positions) plus the other particles appended since. Returns false if there is no
+    /// grid yet (the caller must rebuild).
+    bool addParticle(const ParticleStore& particles, std::size_t index);
 
     std::vector<ParticlePair>& pairs() { return pairs_; }
     const std::vector<ParticlePair>& pairs() const { return pairs_; }
@@ -62,11 +75,15 @@ public:
         const std::vector<Vec3>& positions, const std::vector<double>& radii, double extra);
 
 private:
-    void buildPairs(const ParticleStore& particles);
-    void applyHistories(const ParticleStore& particles, const std::vector<PairHistory>& histories);
+    void buildPairs(const ParticleStore& particles, std::size_t binnedCount);
 
     double skin_;
     double cellSize_ = 0.0;
+    Vec3 gridLower_ = Vec3::Zero();
+    std::int64_t cellsX_ = 0, cellsY_ = 0, cellsZ_ = 0;
+    std::size_t builtParticleCount_ = 0;          // particles binned at the last build
+    double builtMaxRadius_ = 0.0;                 // largest radius at the last build
+    std::vector<std::size_t> addedSinceBuild_;    // appended later (not in the cells)
     std::uint64_t buildCount_ = 0;
     std::vector<ParticlePair> pairs_;
     std::vector<std::size_t> firstPairOfParticle_;  // CSR rows (pairs grouped by first)
