@@ -237,7 +237,9 @@ Foam::demCloud::demCloud
     totalWallTime_(0),
     totalSimulatedTime_(0),
     totalParticleImpulse_(Zero),
-    maxBalanceError_(0)
+    maxBalanceError_(0),
+    stepCouplingNumber_(0),
+    maxCouplingNumber_(0)
 {
     if (Pstream::parRun())
     {
@@ -269,7 +271,7 @@ void Foam::demCloud::construct(const vector& g)
             "timeStep", "injectionStartTime", "maxImpactSpeed",
             "checkInterval", "skin", "contactModel", "particle", "wall",
             "particleParticle", "particleWall", "injection", "outlets",
-            "wallPatches"
+            "wallPatches", "debugCell", "debugSource"
         })
     );
 
@@ -697,6 +699,7 @@ void Foam::demCloud::computeDrag()
     const double* v = core.velocities();
     const double* r = core.radii();
     double* f = core.externalForces();
+    dragCoefficient_.assign(n, 0.0);
 
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -728,6 +731,11 @@ void Foam::demCloud::computeDrag()
             u, v + 3*i, r[i], rhoGas_, muGas_, f + 3*i, &Re
         );
         stepMaxRe_ = max(stepMaxRe_, Re);
+
+        // Drag coefficient f/|u - v| = 1/4 (C_D Re) pi mu R [kg/s]
+        dragCoefficient_[i] =
+            0.25*pneuBend::dem::drag::dragCoefficientTimesRe(Re)
+           *constant::mathematical::pi*muGas_*r[i];
     }
 }
 
@@ -818,6 +826,24 @@ void Foam::demCloud::evolve()
     core_->resetExternalImpulse();
     totalParticleImpulse_ += stepParticleImpulse_;
 
+    // Stiffness of the explicit coupling: dt_f sum(f/|u - v|)/(rho_g V) per
+    // cell, the fraction of the slip the gas of a cell loses to its
+    // particles in one gas step (explicit drag source: must stay well below 1)
+    stepCouplingNumber_ = 0;
+    if (coupling_ == couplingType::voidFree)
+    {
+        scalarField cellCoefficient(mesh_.nCells(), Zero);
+        const std::size_t n = min(core_->size(), dragCoefficient_.size());
+        const std::uint64_t* ids = core_->ids();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            cellCoefficient[cellOfId_[ids[i]]] += dragCoefficient_[i];
+        }
+        stepCouplingNumber_ =
+            gMax(cellCoefficient/(rhoGas_*mesh_.V()))*dtf;
+        maxCouplingNumber_ = max(maxCouplingNumber_, stepCouplingNumber_);
+    }
+
     stepSubSteps_ = nSub;
     stepWallTime_ = wallClock() - start;
     totalWallTime_ += stepWallTime_;
@@ -829,7 +855,8 @@ void Foam::demCloud::evolve()
         << " in domain, " << a.injectedCount << " injected, "
         << a.exitedCount << " exited, " << a.lostCount << " lost; "
         << nSub << " DEM sub-steps, " << stepWallTime_/(1e3*dtf)
-        << " s wall time per simulated ms; max Re " << stepMaxRe_ << nl
+        << " s wall time per simulated ms; max Re " << stepMaxRe_
+        << ", coupling number " << stepCouplingNumber_ << nl
         << "demCloud mass: injected " << a.injectedMass << " kg = in domain "
         << a.inDomainMass << " + exited " << a.exitedMass << " + lost "
         << a.lostMass << " (difference "
@@ -862,7 +889,24 @@ void Foam::demCloud::setMomentumSource(volVectorField& S)
     {
         S.primitiveFieldRef() = Zero;
     }
+    if (debug == 2)
+    {
+        // Test: a fixed force density in one cell
+        const label celli = mesh_.findCell(dict_.get<point>("debugCell"));
+        S[celli] = dict_.get<vector>("debugSource");
+    }
     S.correctBoundaryConditions();
+    if (debug)
+    {
+        const scalarField magS(mag(S.primitiveField()));
+        const label cs = findMax(magS);
+        const scalarField magU(mag(U_.primitiveField()));
+        const label cu = findMax(magU);
+        Info<< "demCloud debug: max |S| " << magS[cs] << " in cell " << cs
+            << " at " << mesh_.C()[cs] << " V " << mesh_.V()[cs]
+            << " U " << U_[cs] << "; max |U| " << magU[cu] << " in cell "
+            << cu << " at " << mesh_.C()[cu] << endl;
+    }
 
     if (coupling_ == couplingType::voidFree)
     {

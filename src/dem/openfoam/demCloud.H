@@ -78,6 +78,17 @@ Description
         adapter's time offset, particle cells and counters).  A run started
         from that time continues exactly.
 
+    Coupling number (logged each gas step): dt_f sum_i(f_i/|u - v_i|)/(rho_g V)
+    of the worst cell, the fraction of its slip the gas of a cell gives to its
+    particles per gas step; the explicit drag source needs it well below 1
+    (base case: < 0.01).
+
+    Diagnostic (DebugSwitches { demCloud 2; }): the entries
+    debugCell (x y z) and debugSource (Sx Sy Sz) in cloudProperties add a
+    fixed force density S [N/m^3] in the cell holding that point, to test the
+    gas solver's response to a single-cell particle force.
+    (DebugSwitches { demCloud 1; } logs the largest |S| and |U| per step.)
+
     Serial runs only (a parallel run stops with a FatalError).
 
 Usage
@@ -252,6 +263,11 @@ private:
             scalar totalSimulatedTime_;
             vector totalParticleImpulse_;
             scalar maxBalanceError_;
+            scalar stepCouplingNumber_;
+            scalar maxCouplingNumber_;
+
+        //- f/|u - v| of each particle at the last drag evaluation [kg/s]
+        std::vector<double> dragCoefficient_;
 
 
     // Private Member Functions
