@@ -7,3 +7,4 @@ gtest_discover_tests(demCoreUnitTests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   PROPERTIES LABELS "unit" TIMEOUT 120
   DISCOVERY_TIMEOUT 60)
+add_subdirectory(mesh)

@@ -1,0 +1,27 @@
+# label: dem
+# timeout: 300
+#------------------------------------------------------------------------------
+# DEM core on the tutorials' real wall meshes.
+#
+# Makes the blockMesh meshes of baseCaseA (R/D = 1) and verificationCaseB (mitre,
+# R/D = 0) in ascii and runs tests/unit/mesh (demWallMeshTests), which reads their
+# `wall` patch and checks: resting particle (Hertz overlap 2 %, one contact), a
+# random 15 m/s cloud (none lost, all inside the pipe), sliding along the bend's
+# outer wall (bounded normal force), concave mitre corner (two contacts) vs the
+# smooth bend (one). Tolerances are stated and justified in WallMeshCaseTest.cpp.
+#------------------------------------------------------------------------------
+binary=$PNEUBEND_DIR/build/tests/unit/mesh/demWallMeshTests
+[ -x "$binary" ] || { echo "missing $binary (build the project first)"; exit 1; }
+
+# verificationCaseB #includes $FOAM_CASE/../baseCaseA/..., so the cases sit side by side
+cp -r "$PNEUBEND_TUTORIALS/pneumaticBend/baseCaseA" \
+      "$PNEUBEND_TUTORIALS/pneumaticBend/verificationCaseB" \
+      "$PNEUBEND_TUTORIALS/pneumaticBend/caseFunctions" .
+for case in baseCaseA verificationCaseB; do
+    ( cd $case &&
+      foamDictionary -entry writeFormat -set ascii system/controlDict > /dev/null &&
+      blockMesh > log.blockMesh 2>&1 ) || { tail $case/log.blockMesh; exit 1; }
+done
+
+PNEUBEND_TEST_MESH_R1=$PWD/baseCaseA PNEUBEND_TEST_MESH_R0=$PWD/verificationCaseB \
+    "$binary"
