@@ -159,6 +159,38 @@ void randomCloudStaysInside(Bend bend)
     EXPECT_LT(worst, pipeRadius - 0.5 * radius);
 }
 
+/// Test 3: pushed into the outer corner by an external force F = 2 m g (no gravity),
+/// starting 50 um off both walls, 30 ms: the mitre's outer corner at (D/2, -D/2, 0),
+/// where the horizontal pipe's bottom meets the vertical pipe's outer wall at 90 deg,
+/// is concave: TWO wall contacts; on R/D = 1 the same push (radially out at the bend's
+/// 45 deg point) meets a smooth wall: ONE contact. In both the wall forces balance F
+/// to 1e-3 of |F| once at rest (speed < 1 mm/s).
+void cornerPush(Bend bend)
+{
+    auto dem = makeSystem(bend, Vec3::Zero());
+    const Vec3 out = Vec3(1, -1, 0).normalized();
+    ParticleInit p;
+    p.radius = radius;
+    const double gap = 5e-5;
+    if (bend == Bend::r0) {
+        p.position = Vec3(pipeRadius - radius - gap, -pipeRadius + radius + gap, 0);
+    } else {
+        p.position = Vec3(0, 0.05, 0) + (0.05 + pipeRadius - radius - gap) * out;
+    }
+    dem->addParticle(p);
+    const Vec3 force = 2.0 * baseMass(radius) * g * out;
+    dem->setExternalForceFunctor([force](const ParticleStore&, std::size_t, double) { return force; });
+    dem->run(1e-6, 30000);
+    const Vec3 wallForce = dem->particles().contactForce[0];
+    const double speed = dem->particles().velocity[0].norm();
+    std::cout << name(bend) << " corner push: contacts " << int(dem->wallContactCount()[0]) << ", |F_wall + F|/|F| "
+              << (wallForce + force).norm() / force.norm() << ", speed " << speed << "\n";
+    EXPECT_EQ(dem->wallContactCount()[0], bend == Bend::r0 ? 2 : 1);
+    EXPECT_LT(speed, 1e-3);
+    EXPECT_LT((wallForce + force).norm(), 1e-3 * force.norm());
+    EXPECT_EQ(dem->massAccount().lostCount, 0u);
+}
+
 } // namespace
 
 TEST(WallMeshR1, WallPointsOnPipe) { SKIP_WITHOUT_MESH(Bend::r1); wallPointsOnPipe(Bend::r1); }
@@ -167,3 +199,66 @@ TEST(WallMeshR1, RestingAtBottomHasHertzOverlapAndOneContact) { SKIP_WITHOUT_MES
 TEST(WallMeshR0, RestingAtBottomHasHertzOverlapAndOneContact) { SKIP_WITHOUT_MESH(Bend::r0); restingAtBottom(Bend::r0); }
 TEST(WallMeshR1, RandomCloudStaysInside) { SKIP_WITHOUT_MESH(Bend::r1); randomCloudStaysInside(Bend::r1); }
 TEST(WallMeshR0, RandomCloudStaysInside) { SKIP_WITHOUT_MESH(Bend::r0); randomCloudStaysInside(Bend::r0); }
+
+/// Test 2b (R/D = 1): a particle launched at 10 m/s along the horizontal pipe 20 um above
+/// its bottom (the bend's outer side), no gravity, base-case wall friction, 30 ms.
+/// The mesh's bend has ~10 cells along its 90 deg (bendCellSizeByD 0.16), i.e. concave
+/// kinks of about 9 deg: the particle does not slide continuously but skips from facet
+/// to facet, hitting each at ~ v sin(9 deg) (observed: in contact ~20 % of the steps).
+/// Over the bend angles 10..80 deg: at most ONE contact at any time (no doubled contact
+/// at facet edges), the time-mean normal force is the centripetal force m v^2 / rho
+/// (rho = distance of the centre from the bend centre) within 10 % (impulse balance of
+/// the polygonal path; the phase limits cut through single impacts, ~7 in the phase),
+/// and the peak stays below the Hertz impact peak at the kink approach speed
+/// 10 m/s sin(90/10 deg) plus the mean centripetal force: the inherent kick of a 9 deg
+/// kink (a max/mean < 1.5 bound would need a finer bend mesh). It stays inside
+/// (axis distance < D/2 - r/2) and is not lost.
+TEST(WallMeshR1, SlidingAlongBendOuterWallHasNoForceSpikes)
+{
+    SKIP_WITHOUT_MESH(Bend::r1);
+    auto dem = makeSystem(Bend::r1, Vec3::Zero());
+    ParticleInit p;
+    p.radius = radius;
+    p.position = Vec3(-0.05, -pipeRadius + radius + 2e-5, 0);
+    p.velocity = Vec3(10.0, 0, 0);
+    dem->addParticle(p);
+    const double m = baseMass(radius);
+    double forceSum = 0.0, centripetalSum = 0.0, peak = 0.0, worst = 0.0;
+    int samples = 0, maxContacts = 0;
+    for (int k = 0; k < 30000; ++k) {
+        dem->step(1e-6);
+        const Vec3& x = dem->particles().position[0];
+        worst = std::max(worst, axisDistance(Bend::r1, x));
+        const Vec3 q = x - Vec3(0, 0.05, 0);
+        const double angle = std::atan2(q.x(), -q.y()) * 180.0 / pi;
+        if (angle < 10.0 || angle > 80.0) continue;
+        const Vec3 v = dem->particles().velocity[0];
+        const double rho = std::hypot(q.x(), q.y());
+        const double vPlane = std::hypot(v.x(), v.y());
+        const double force = dem->wallNormalForce()[0];
+        forceSum += force;
+        centripetalSum += m * vPlane * vPlane / rho;
+        peak = std::max(peak, force);
+        maxContacts = std::max<int>(maxContacts, dem->wallContactCount()[0]);
+        ++samples;
+    }
+    ASSERT_GT(samples, 1000);
+    const double mean = forceSum / samples, centripetal = centripetalSum / samples;
+    std::cout << "R/D = 1 sliding: " << samples << " steps on the bend, mean normal force " << mean
+              << " N, centripetal " << centripetal << " N, peak/mean " << peak / mean << ", max axis distance "
+              << worst << ", speed at end " << dem->particles().velocity[0].norm() << "\n";
+    EXPECT_EQ(maxContacts, 1);
+    const double kinkSpeed = 10.0 * std::sin(0.5 * pi / 10.0);
+    const double kinkPeak = formulas::hertzForce(radius, wallEffectiveModulus(),
+                                                 formulas::hertzPeakOverlap(m, radius, wallEffectiveModulus(), kinkSpeed));
+    std::cout << "  peak " << peak << " N, bound (kink impact + centripetal) " << kinkPeak + centripetal << " N\n";
+    EXPECT_NEAR(mean / centripetal, 1.0, 0.10);
+    EXPECT_LT(peak, kinkPeak + centripetal);
+    EXPECT_LT(worst, pipeRadius - 0.5 * radius);
+    EXPECT_EQ(dem->massAccount().lostCount, 0u);
+    EXPECT_TRUE(dem->checkState().healthy) << dem->checkState().summary();
+}
+
+TEST(WallMeshR0, OuterMitreCornerGivesTwoContacts) { SKIP_WITHOUT_MESH(Bend::r0); cornerPush(Bend::r0); }
+TEST(WallMeshR1, SmoothBendOuterWallGivesOneContact) { SKIP_WITHOUT_MESH(Bend::r1); cornerPush(Bend::r1); }
+
