@@ -9,10 +9,12 @@
 # account and the pressure drop must agree.
 # Tolerance: the restart files hold every quantity at full precision (the
 # gas fields in binary, the DEM state at max_digits10), so the continued
-# run repeats the same arithmetic; 1e-9 m / 1e-9 m/s / 1e-6 rad/s and
-# 1e-6 Pa (dp is printed to 9 digits) leave room only for round-off
-# amplified over 0.01 s, nothing a wrong or missing restart quantity gives
-# (a lost RNG or contact history shifts particles by > 1e-6 m).
+# run repeats the same arithmetic up to round-off (found: |dx| ~ 1e-16 m,
+# |dv| ~ 1e-13 m/s, |dw| ~ 1e-10 rad/s, dp identical to its 9 printed
+# digits); 1e-9 m / 1e-9 m/s / 1e-6 rad/s and 1e-6 Pa leave room only for
+# round-off amplified over 0.01 s, nothing a wrong or missing restart
+# quantity gives (a lost RNG state, mass accumulator or contact history
+# changes the particle set or shifts particles by >> 1e-6 m).
 #------------------------------------------------------------------------------
 . "$PNEUBEND_DIR/tests/cases/coupled_functions"
 top=$(pwd)
@@ -62,7 +64,8 @@ else:
     print('FAIL: particle sets differ')
 dpA = np.loadtxt(a + '/postProcessing/pressureDrop/0/pressureDrop.dat')
 import glob
-dpB = np.loadtxt(sorted(glob.glob(b + '/postProcessing/pressureDrop/*/pressureDrop.dat'))[-1])
+files = glob.glob(b + '/postProcessing/pressureDrop/*/pressureDrop.dat')
+dpB = np.loadtxt(max(files, key=lambda f: float(f.split('/')[-2])))
 ddp = abs(dpA[-1, 3] - dpB[-1, 3])
 print('dp at 0.02 s: continuous %.9g Pa, split %.9g Pa (difference %.2e)' % (dpA[-1, 3], dpB[-1, 3], ddp))
 ok = ok and abs(dpA[-1, 0] - 0.02) < 1e-12 and abs(dpB[-1, 0] - 0.02) < 1e-12 and ddp < 1e-6
