@@ -1,9 +1,8 @@
-// Gas momentum.  The particles' body force enters as the cell
-// reconstruction of its face flux, the same flux that the pressure equation
-// balances, so that a force held by a pressure gradient moves no gas and
-// gives no checkerboard pressure.  The pressure gradient itself is the
-// Gauss gradient, as in pimpleFoam (reconstructing snGrad(p) instead made
-// k-epsilon on the O-grid pipe diverge).
+// Gas momentum.  The particles' body force enters as its cell value; the
+// pressure equation takes it as a face flux (see bodyForceFlux.H).  The
+// pressure gradient is the Gauss gradient, as in pimpleFoam (reconstructing
+// snGrad(p) from the faces instead made k-epsilon on the O-grid pipe
+// diverge).
 
 tmp<fvVectorMatrix> tUEqn
 (

@@ -90,20 +90,9 @@ volVectorField particleMomentumSource
     dimensionedVector(dimForce/dimVolume, Zero)
 );
 
-// Face flux of the particles' body force per unit mass, -S/rho, for the
-// pressure equation (updated each time step in bodyForceFlux.H)
-surfaceScalarField phiBodyForces
-(
-    IOobject
-    (
-        "phiBodyForces",
-        runTime.timeName(),
-        mesh
-    ),
-    -fvc::flux(particleMomentumSource/rhoGas)
-);
-
-// Its cell reconstruction [m/s^2], the body force the momentum equation sees
+// The particles' body force per unit mass on the gas, -S/rho [m/s^2], and
+// its face flux for the pressure equation (both updated each time step in
+// bodyForceFlux.H)
 volVectorField particleBodyForce
 (
     IOobject
@@ -112,7 +101,18 @@ volVectorField particleBodyForce
         runTime.timeName(),
         mesh
     ),
-    fvc::reconstruct(phiBodyForces)
+    -particleMomentumSource/rhoGas
+);
+
+surfaceScalarField phiBodyForces
+(
+    IOobject
+    (
+        "phiBodyForces",
+        runTime.timeName(),
+        mesh
+    ),
+    fvc::flux(particleBodyForce)
 );
 
 #include "createMRF.H"
