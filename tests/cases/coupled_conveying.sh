@@ -2,9 +2,8 @@
 # timeout: 900
 #------------------------------------------------------------------------------
 # Particle conveying through the bend: coarse base case A, 0.1 s (500 gas
-# steps), coupling oneWay (drag on the particles, no source on the gas: the
-# two-way run is limited by the gas solver's response to single-cell forces
-# at present, see the report).  Particles injected at 7 m/s are accelerated
+# steps), two-way void-free coupling (the base case's own).  Particles
+# injected at 7 m/s are accelerated
 # by the 11.9 m/s gas along the 0.5 m horizontal pipe, pass the bend and
 # must reach the vertical pipe (centre y > R + D/2 = 0.075 m); none lost;
 # injected mass = in domain + exited to round-off; the cell tracking needs
@@ -12,7 +11,7 @@
 #------------------------------------------------------------------------------
 . "$PNEUBEND_DIR/tests/cases/coupled_functions"
 coupledCase 0.1 0.1
-foamDictionary -entry coupling -set oneWay constant/cloudProperties > /dev/null
+foamDictionary -entry coupling -set voidFree constant/cloudProperties > /dev/null
 foamDictionary -entry writeFormat -set ascii system/controlDict > /dev/null
 foamDictionary -entry writePrecision -set 12 system/controlDict > /dev/null
 pneuBendFoam > log.pneuBendFoam 2>&1 || { tail -30 log.pneuBendFoam; exit 1; }
