@@ -334,13 +334,22 @@ void Foam::demCloud::construct(const vector& g)
         ? readScalarInRange(dict, "skin", 0, 0.1) : 0.4e-3;
     {
         const dictionary& cm = dict.subDict("contactModel");
-        checkKeywords(cm, wordList({"normalTangential", "rolling"}));
+        checkKeywords
+        (
+            cm,
+            wordList({"normalTangential", "rolling", "particleParticle"})
+        );
         settings.normalTangentialModel =
             readChoice(cm, "normalTangential", wordList({"hertzMindlin"}));
         settings.rollingModel = readChoice
         (
             cm, "rolling", wordList({"constantDirectionalTorque", "none"})
         );
+        // Collision-free tracking for comparison: particleParticle off
+        settings.particleParticleContacts =
+            !cm.found("particleParticle")
+         || readChoice(cm, "particleParticle", wordList({"on", "off"}))
+         == "on";
     }
     {
         const dictionary& pd = dict.subDict("particle");

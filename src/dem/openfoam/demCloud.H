@@ -110,6 +110,7 @@ Usage
     {
         normalTangential    hertzMindlin;
         rolling             constantDirectionalTorque;   // | none
+        particleParticle    on;       // optional; off: collision-free tracking
     }
 
     particle

@@ -80,6 +80,7 @@ struct CoreSettings
     double skin;
     std::string normalTangentialModel;
     std::string rollingModel;
+    bool particleParticleContacts;
     double particleDensity;
     ElasticData particleElastic;
     ElasticData wallElastic;

@@ -98,6 +98,7 @@ DEMCore::DEMCore(const CoreSettings& s)
         settings.skin = s.skin;
         settings.contactModel.normalTangential = dem::normalTangentialModelByName(s.normalTangentialModel);
         settings.contactModel.rolling = dem::rollingModelByName(s.rollingModel);
+        settings.contactModel.particleParticleContacts = s.particleParticleContacts;
         settings.validate();
         impl_.reset(new Impl(settings));
 

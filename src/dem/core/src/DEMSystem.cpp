@@ -447,6 +447,7 @@ void DEMSystem::computeForces(double tangentialIncrementTime, bool record)
 template <RollingModel rolling, bool record>
 void DEMSystem::pairForces(double tangentialIncrementTime)
 {
+    if (!settings_.contactModel.particleParticleContacts) return;
     const bool clip = settings_.contactModel.clipNormalForce;
     auto& x = particles_.position;
     auto& v = particles_.velocity;

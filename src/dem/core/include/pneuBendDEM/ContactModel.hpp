@@ -32,6 +32,10 @@ struct ContactModelSettings {
     /// normals differ by less than this angle form ONE contact (a smooth/faceted wall);
     /// larger angles (e.g. a 90 deg concave corner) give separate contacts. [deg], in (0, 90)
     double wallFeatureMergeAngleDeg = 30.0;
+    /// Particle-particle contacts on (default) or off: off tracks the particles through
+    /// each other (collision-free tracking, for studies of what collisions change);
+    /// particle-wall contacts stay on.
+    bool particleParticleContacts = true;
 
     void validate() const;
 };
