@@ -252,6 +252,11 @@ class BendGeometry(object):
         return self.RbyD * self.D
 
     @property
+    def outletHeight(self):
+        """Height y of the outlet plane [m] (constant/hRef of a case)."""
+        return self.R + self.Lv
+
+    @property
     def Lh(self):
         return self.LhByD * self.D
 

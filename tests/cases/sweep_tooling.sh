@@ -1,0 +1,49 @@
+# label: sweep
+# timeout: 900
+#------------------------------------------------------------------------------
+# The sweep tooling end to end: every sweep of sweepDefinitions is generated
+# from base case A, run (short, coarse mesh: a check of the tooling, not a
+# result) and summarised.  Checks: each sweep's summary table has one row
+# per member with finite pressure drops, its figures exist, the R/D members'
+# meshes and outlet heights follow the geometry (hydrostatic head
+# rho g (R + Lv) within 1 %), and the collision-free members have
+# particle-particle contacts switched off.
+#------------------------------------------------------------------------------
+mkdir pneumaticBend
+cp -r "$PNEUBEND_TUTORIALS/pneumaticBend/caseFunctions" \
+      "$PNEUBEND_TUTORIALS/pneumaticBend/baseCaseA" \
+      "$PNEUBEND_TUTORIALS/pneumaticBend/sweeps" pneumaticBend/
+rm -rf pneumaticBend/sweeps/runs
+cd pneumaticBend/sweeps
+
+for sweep in gasVelocity solidsFlux bendRadius bendRadiusNoCollisions; do
+    ./Allrun $sweep -short -coarse -j 2 > log.$sweep 2>&1 || { cat log.$sweep; exit 1; }
+    echo "sweep $sweep ran"
+done
+
+"$PNEUBEND_PYTHON" - <<'PYEOF'
+import math, os, re, sys
+expected = {'gasVelocity': 4, 'solidsFlux': 3, 'bendRadius': 3, 'bendRadiusNoCollisions': 3}
+ok = True
+for sweep, n in expected.items():
+    rows = [l for l in open('runs/%s/summary.md' % sweep) if l.startswith('| ') and not l.startswith('| member')]
+    values = [float(v) for row in rows for v in row.split('|')[4:6]]
+    plots = os.listdir('runs/%s/plots' % sweep)
+    good = len(rows) == n and all(math.isfinite(v) and v > 0 for v in values) and len(plots) >= 2
+    print('%-24s %d rows (expected %d), %d figures: %s' % (sweep, len(rows), n, len(plots), 'ok' if good else 'FAIL'))
+    ok &= good
+# The R/D members: hydrostatic head rho g (R + Lv) from the pressure drop file
+for member, RbyD in (('RbyD1', 1.0), ('RbyD1.5', 1.5), ('RbyD3', 3.0)):
+    last = [l for l in open('runs/bendRadius/%s/postProcessing/pressureDrop/0/pressureDrop.dat' % member)
+            if not l.startswith('#')][-1].split()
+    head, expected = float(last[5]), 1.225*9.81*(RbyD*0.05 + 1.0)
+    good = abs(head - expected) < 0.01*expected
+    print('%-8s hydrostatic head %.3f Pa, expected %.3f Pa: %s' % (member, head, expected, 'ok' if good else 'FAIL'))
+    ok &= good
+    log = open('runs/bendRadiusNoCollisions/%s/constant/cloudProperties' % member).read()
+    good = re.search(r'particleParticle\s+off;', log) is not None
+    print('%-8s collision-free member has particleParticle off: %s' % (member, 'ok' if good else 'FAIL'))
+    ok &= good
+print('PASS' if ok else 'FAIL')
+sys.exit(0 if ok else 1)
+PYEOF
