@@ -4,6 +4,7 @@
 
 #include "demCloud.H"
 #include "demCoreBridge.H"
+#include "cloudAnalysis.H"
 #include "pneuBendDEM/DragLaw.hpp"
 
 #include "wallPolyPatch.H"
@@ -248,6 +249,15 @@ Foam::demCloud::demCloud
             << " DEM yet)" << exit(FatalError);
     }
     construct(g);
+
+    // Run analysis (cloudAnalysis/cloudAnalysis.H)
+    if (dict_.found("analysis"))
+    {
+        analysis_.reset
+        (
+            new cloudAnalysis(mesh_, dict_.subDict("analysis"), *core_)
+        );
+    }
 }
 
 
@@ -271,7 +281,7 @@ void Foam::demCloud::construct(const vector& g)
             "timeStep", "injectionStartTime", "maxImpactSpeed",
             "checkInterval", "skin", "contactModel", "particle", "wall",
             "particleParticle", "particleWall", "injection", "outlets",
-            "wallPatches", "debugCell", "debugSource"
+            "wallPatches", "debugCell", "debugSource", "analysis"
         })
     );
 
@@ -871,6 +881,11 @@ void Foam::demCloud::evolve()
         << a.lostMass << " (difference "
         << a.injectedMass - a.inDomainMass - a.exitedMass - a.lostMass
         << " kg)" << endl;
+
+    if (analysis_)
+    {
+        analysis_->update(cellOfId_);
+    }
 
     if (gasSteps_ % checkInterval_ == 0)
     {

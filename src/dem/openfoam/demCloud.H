@@ -160,6 +160,11 @@ Usage
 
     outlets             (outlet);     // optional, default (outlet)
     wallPatches         (wall);       // optional, default: all wall patches
+
+    analysis                          // optional: run analysis, see
+    {                                 // cloudAnalysis/cloudAnalysis.H
+        windowStart     0.05;
+    }
     \endverbatim
 
     Every entry is checked: a missing or wrong entry (unknown keyword, value
@@ -196,6 +201,8 @@ namespace coupling
 
 namespace Foam
 {
+
+class cloudAnalysis;
 
 /*---------------------------------------------------------------------------*\
                            Class demCloud Declaration
@@ -238,6 +245,9 @@ private:
         scalar timeOffset_;
 
         std::unique_ptr<pneuBend::coupling::DEMCore> core_;
+
+        //- Run analysis (optional sub-dictionary 'analysis')
+        std::unique_ptr<cloudAnalysis> analysis_;
 
         //- Cell of each particle by DEM id (-1: none)
         std::vector<label> cellOfId_;

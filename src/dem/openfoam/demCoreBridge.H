@@ -140,6 +140,34 @@ struct TimeStepData
 };
 
 
+//- Contact totals of one region (see pneuBendDEM/ContactStatistics.hpp):
+//  pp particle-particle, pw particle-wall; contact-steps, force sums over
+//  contact-steps [N], onsets, sum and maximum of the approach speed [m/s]
+struct ContactTotalsData
+{
+    std::uint64_t ppContacts, pwContacts;
+    double ppNormalForceSum, ppTangentialForceSum;
+    double pwNormalForceSum, pwTangentialForceSum;
+    std::uint64_t ppOnsets, pwOnsets;
+    double ppOnsetSpeedSum, pwOnsetSpeedSum;
+    double ppOnsetSpeedMax, pwOnsetSpeedMax;
+};
+
+//- One contact onset: region, wall or not, approach speed -vn [m/s], point
+struct ContactOnsetData
+{
+    int region;
+    bool isWall;
+    double approachSpeed;
+    double point[3];
+};
+
+//- Contact region of a contact: point (x y z), wall contact or not;
+//  a result outside [0, regionCount) is not counted
+typedef std::function<int(const double* point, bool isWall)>
+    ContactClassifier;
+
+
 class DEMCore
 {
     struct Impl;
@@ -175,6 +203,12 @@ public:
         //- Called every step after the drift and before the contact forces;
         //  must fill externalForces() for all particles
         void setForceCallback(const std::function<void(double)>& callback);
+
+        //- Manual injection from a particle file (pneuBendDEM/ParticleFile.hpp:
+        //  x y z vx vy vz wx wy wz radius per line), with the particle
+        //  material; throws CoreError naming the file and line.  Returns the
+        //  number of particles added.
+        std::size_t addParticlesFromFile(const std::string& path);
 
 
     // Running
@@ -213,6 +247,28 @@ public:
         TimeStepData checkTimeStep(double dt, double maxImpactSpeed) const;
 
         std::size_t wallFacetCount() const;
+
+
+    // Contact statistics by region (for the run analysis)
+
+        //- Sets the classifier of the contact point; with logOnsets every
+        //  onset is also kept until takeContactOnsets()
+        void setContactRegions
+        (
+            int regionCount,
+            const ContactClassifier& classifier,
+            bool logOnsets
+        );
+
+        //- Totals of each region since the last reset; steps: the DEM
+        //  steps accumulated
+        std::vector<ContactTotalsData> contactTotals(std::uint64_t& steps) const;
+
+        //- The logged onsets since the last call (cleared)
+        std::vector<ContactOnsetData> takeContactOnsets();
+
+        //- Zeroes the totals and the onset log
+        void resetContactStatistics();
 
         //- Smallest and largest radius the injector can create
         double minInjectableRadius() const;

@@ -4,6 +4,7 @@
 #include "demCoreBridge.H"
 
 #include "pneuBendDEM/DEMSystem.hpp"
+#include "pneuBendDEM/ParticleFile.hpp"
 
 #include <map>
 #include <sstream>
@@ -202,6 +203,21 @@ void DEMCore::setForceCallback(const std::function<void(double)>& callback)
 }
 
 
+std::size_t DEMCore::addParticlesFromFile(const std::string& path)
+{
+    impl_->finalise();
+    return guarded([&]() {
+        std::vector<dem::ParticleInit> inits = dem::readParticleFile(path);
+        for (dem::ParticleInit& p : inits)
+        {
+            p.material = impl_->particleMaterial;
+        }
+        impl_->system.addParticles(inits);
+        return inits.size();
+    });
+}
+
+
 void DEMCore::step(double dt)
 {
     impl_->finalise();
@@ -347,6 +363,84 @@ TimeStepData DEMCore::checkTimeStep(double dt, double maxImpactSpeed) const
 std::size_t DEMCore::wallFacetCount() const
 {
     return impl_->system.walls().facetCount();
+}
+
+
+void DEMCore::setContactRegions
+(
+    int regionCount,
+    const ContactClassifier& classifier,
+    bool logOnsets
+)
+{
+    ContactClassifier c = classifier;
+    guarded([&]() {
+        impl_->system.setContactRegionClassifier
+        (
+            regionCount,
+            [c](const dem::ContactPointInfo& info)
+            {
+                return c(info.point.data(), info.isWall);
+            }
+        );
+        impl_->system.contactStatistics().logOnsets = logOnsets;
+        return 0;
+    });
+}
+
+
+std::vector<ContactTotalsData> DEMCore::contactTotals(std::uint64_t& steps) const
+{
+    const dem::ContactStatistics& s = impl_->system.contactStatistics();
+    steps = s.steps;
+    std::vector<ContactTotalsData> result;
+    for (const dem::RegionContactTotals& r : s.regions)
+    {
+        ContactTotalsData d;
+        d.ppContacts = r.ppContacts;
+        d.pwContacts = r.pwContacts;
+        d.ppNormalForceSum = r.ppNormalForceSum;
+        d.ppTangentialForceSum = r.ppTangentialForceSum;
+        d.pwNormalForceSum = r.pwNormalForceSum;
+        d.pwTangentialForceSum = r.pwTangentialForceSum;
+        d.ppOnsets = r.ppOnsets;
+        d.pwOnsets = r.pwOnsets;
+        d.ppOnsetSpeedSum = r.ppOnsetSpeedSum;
+        d.pwOnsetSpeedSum = r.pwOnsetSpeedSum;
+        d.ppOnsetSpeedMax = r.ppOnsetSpeedMax;
+        d.pwOnsetSpeedMax = r.pwOnsetSpeedMax;
+        result.push_back(d);
+    }
+    return result;
+}
+
+
+std::vector<ContactOnsetData> DEMCore::takeContactOnsets()
+{
+    std::vector<dem::ContactOnsetEvent>& events =
+        impl_->system.contactStatistics().onsets;
+    std::vector<ContactOnsetData> result;
+    result.reserve(events.size());
+    for (const dem::ContactOnsetEvent& e : events)
+    {
+        ContactOnsetData d;
+        d.region = e.region;
+        d.isWall = e.isWall;
+        d.approachSpeed = e.approachSpeed;
+        for (int k = 0; k < 3; ++k)
+        {
+            d.point[k] = e.point[k];
+        }
+        result.push_back(d);
+    }
+    events.clear();
+    return result;
+}
+
+
+void DEMCore::resetContactStatistics()
+{
+    impl_->system.resetContactStatistics();
 }
 
 
