@@ -11,6 +11,10 @@ tmp<fvVectorMatrix> tUEqn
  ==
     fvOptions(U)
 );
+if (semiImplicitDrag)
+{
+    tUEqn.ref() += fvm::Sp(particleDragCoefficient/rhoGas, U);
+}
 fvVectorMatrix& UEqn = tUEqn.ref();
 
 UEqn.relax();

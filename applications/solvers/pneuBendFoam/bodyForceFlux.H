@@ -10,5 +10,28 @@
 // cell force itself.  Reconstructing the cell force from the face flux
 // instead (fvc::reconstruct) diverged on the O-grid bend within 50 gas
 // steps of the base case (and likewise with gravity as a flux).
+//
+// coupling voidFraction: the same force per unit gas mass (S is per unit
+// volume of the mixture, the equations are alphac-weighted per unit
+// volume), with alphac of the particles at the end of the cloud step.
+//
+// dragSource semiImplicit: S = sum f/V = K u - sum(beta_i v_i)/V is linear
+// in the gas velocity, K = sum(beta_i)/V, beta_i = f_i/|u - v_i|.  The
+// cloud's exact drag impulse S is kept and only its change with the gas
+// velocity over the step is implicit:
+//     S_gas = S - K u^n + K u^(n+1)
+// with -(S - K u^n)/rho explicit here and fvm::Sp(K/rho, U) in UEqn
+// (u^n: the gas velocity of the step start, which the drag saw).
+if (voidFraction)
+{
+    demCloudPtr->setVoidFraction(alphac);
+    alphacf = fvc::interpolate(alphac);
+    alphaPhi = alphacf*phi;
+}
 particleBodyForce = -particleMomentumSource/rhoGas;
+if (semiImplicitDrag)
+{
+    demCloudPtr->setDragCoefficient(particleDragCoefficient);
+    particleBodyForce += particleDragCoefficient*U/rhoGas;
+}
 phiBodyForces = fvc::flux(particleBodyForce);

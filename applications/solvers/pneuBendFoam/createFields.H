@@ -119,3 +119,52 @@ surfaceScalarField phiBodyForces
 #include "createFvOptions.H"
 
 #include "createDEMCloud.H"
+
+// Coupling options of the cloud (constant/cloudProperties)
+const bool voidFraction =
+    demCloudPtr.valid()
+ && demCloudPtr->coupling() == demCloud::couplingType::voidFraction;
+const bool semiImplicitDrag =
+    demCloudPtr.valid() && demCloudPtr->semiImplicit();
+Info<< "Gas equations: "
+    << (voidFraction ? "with the gas volume fraction alphac" : "void-free")
+    << ", particle drag source "
+    << (semiImplicitDrag ? "semi-implicit" : "explicit") << nl << endl;
+
+// Gas volume fraction alphac = 1 - alpha_p (coupling voidFraction, set by
+// the cloud each gas step and written; 1 and unused otherwise)
+volScalarField alphac
+(
+    IOobject
+    (
+        "alphac",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        voidFraction ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+    ),
+    mesh,
+    dimensionedScalar("one", dimless, 1.0),
+    zeroGradientFvPatchScalarField::typeName
+);
+if (voidFraction)
+{
+    demCloudPtr->setVoidFraction(alphac);
+}
+alphac.oldTime();
+surfaceScalarField alphacf("alphacf", fvc::interpolate(alphac));
+surfaceScalarField alphaPhi("alphaPhi", alphacf*phi);
+
+// Drag coefficient of the particles per unit volume, K = sum(f/|u - v|)/V
+// [kg/m^3/s] (dragSource semiImplicit; zero otherwise)
+volScalarField particleDragCoefficient
+(
+    IOobject
+    (
+        "particleDragCoefficient",
+        runTime.timeName(),
+        mesh
+    ),
+    mesh,
+    dimensionedScalar(dimDensity/dimTime, Zero)
+);

@@ -32,6 +32,17 @@ Description
     a force balanced by a pressure gradient gives no spurious velocity and
     no checkerboard pressure.
 
+    coupling voidFraction (constant/cloudProperties): the gas volume
+    fraction alphac of the cloud enters continuity and momentum,
+        ddt(alphac) + div(alphac U) = 0
+        ddt(alphac, U) + div(alphaPhi, U) - div(alphac nuEff dev2 ...)
+            = -alphac grad(p_rgh) - S/rho
+    (UEqnVoidFraction.H, pEqnVoidFraction.H; the pressure gradient weighted
+    by alphac, see there).  The void-free equations above are solved
+    unchanged otherwise.  dragSource semiImplicit: the drag part of S is
+    linearised in the gas velocity (K u^(n+1) implicit), see bodyForceFlux.H;
+    the momentum exchanged with the new velocity is logged each step.
+
     PIMPLE pressure-velocity coupling; turbulence from
     constant/turbulenceProperties (the base cases use standard k-epsilon
     with wall functions); fvOptions are applied to U.
@@ -105,11 +116,23 @@ int main(int argc, char *argv[])
 
         while (pimple.loop())
         {
-            #include "UEqn.H"
-
-            while (pimple.correct())
+            if (voidFraction)
             {
-                #include "pEqn.H"
+                #include "UEqnVoidFraction.H"
+
+                while (pimple.correct())
+                {
+                    #include "pEqnVoidFraction.H"
+                }
+            }
+            else
+            {
+                #include "UEqn.H"
+
+                while (pimple.correct())
+                {
+                    #include "pEqn.H"
+                }
             }
 
             if (pimple.turbCorr())
@@ -117,6 +140,30 @@ int main(int argc, char *argv[])
                 laminarTransport.correct();
                 turbulence->correct();
             }
+        }
+
+        if (semiImplicitDrag)
+        {
+            // Interphase momentum with the implicit part: the particles
+            // received sum(S V) dt (the cloud's balance above), the gas
+            // sum((S - K u^n + K u^(n+1)) V) dt with the new gas velocity
+            const scalar dt = runTime.deltaTValue();
+            const vector particleImpulse =
+                dt*gSum(particleMomentumSource.primitiveField()*mesh.V());
+            const vector gasImpulse = dt*gSum
+            (
+                (
+                    particleDragCoefficient.primitiveField()
+                   *U.primitiveField()
+                  - rhoGas.value()*particleBodyForce.primitiveField()
+                )*mesh.V()
+            );
+            Info<< "semiImplicit drag balance: particle drag impulse "
+                << particleImpulse << " N s, gas source impulse "
+                << gasImpulse << " N s, relative difference "
+                << mag(gasImpulse - particleImpulse)
+                  /max(mag(particleImpulse), VSMALL)
+                << endl;
         }
 
         runTime.write();

@@ -28,10 +28,13 @@ namespace Foam
 
 const Foam::word Foam::demCloud::dictName("cloudProperties");
 
+const Foam::scalar Foam::demCloud::maxParticleFraction = 0.65;
+
 const Foam::Enum<Foam::demCloud::couplingType>
 Foam::demCloud::couplingTypeNames
 ({
     { couplingType::voidFree, "voidFree" },
+    { couplingType::voidFraction, "voidFraction" },
     { couplingType::oneWay, "oneWay" },
     { couplingType::none, "none" },
 });
@@ -281,35 +284,33 @@ void Foam::demCloud::construct(const vector& g)
             "timeStep", "injectionStartTime", "maxImpactSpeed",
             "checkInterval", "skin", "contactModel", "particle", "wall",
             "particleParticle", "particleWall", "injection", "outlets",
-            "wallPatches", "debugCell", "debugSource", "analysis"
+            "wallPatches", "debugCell", "debugSource", "analysis",
+            "particleMotion", "manualInjection"
         })
     );
 
     cloudName_ = dict.getOrDefault<word>("cloudName", "demCloud");
 
-    {
-        const word c = dict.get<word>("coupling");
-        if (c == "voidFraction")
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry 'coupling' in " << dict.name() << ": voidFraction"
-                << " (four-way with gas volume fraction) is not yet"
-                << " implemented; use one of " << couplingTypeNames.names()
-                << exit(FatalIOError);
-        }
-        coupling_ = couplingTypeNames.get("coupling", dict);
-    }
-    {
-        const word ds = dict.get<word>("dragSource");
-        if (ds == "semiImplicit")
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry 'dragSource' in " << dict.name() << ": semiImplicit"
-                << " is not yet implemented; use explicit"
-                << exit(FatalIOError);
-        }
-        readChoice(dict, "dragSource", wordList({"explicit"}));
-    }
+    coupling_ = couplingTypeNames
+    [
+        readChoice(dict, "coupling", couplingTypeNames.names())
+    ];
+    semiImplicit_ =
+    (
+        readChoice
+        (
+            dict, "dragSource", wordList({"explicit", "semiImplicit"})
+        )
+     == "semiImplicit"
+    );
+    frozen_ =
+        dict.found("particleMotion")
+     && readChoice
+        (
+            dict, "particleMotion", wordList({"moving", "frozen"})
+        ) == "frozen";
+    alphac_.setSize(mesh_.nCells(), 1.0);
+    cellDragCoefficient_.setSize(mesh_.nCells(), 0.0);
     interpolation_ = interpolationTypeNames.get("interpolation", dict);
     timeStep_ = readScalarInRange(dict, "timeStep", 0, 1);
     injectionStartTime_ =
@@ -594,7 +595,47 @@ void Foam::demCloud::construct(const vector& g)
 
     core_->setForceCallback([this](double) { this->computeDrag(); });
 
+    // Manual injection (a fresh start only: a restart has them in demState)
+    if (dict.found("manualInjection"))
+    {
+        fileName file(dict.get<fileName>("manualInjection"));
+        file.expand();
+        if (!file.isAbsolute())
+        {
+            file = mesh_.time().path()/file;
+        }
+        if (!isFile(file))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'manualInjection' in " << dict.name() << ": no file "
+                << file << " (a particle file: x y z vx vy vz wx wy wz radius"
+                << " per line, relative to the case)" << exit(FatalIOError);
+        }
+        if (!isFile(mesh_.time().timePath()/"uniform"/"demState"))
+        {
+            try
+            {
+                const std::size_t n = core_->addParticlesFromFile(file);
+                Info<< "demCloud " << cloudName_ << ": " << label(n)
+                    << " particles from " << file << endl;
+            }
+            catch (const CoreError& e)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Entry 'manualInjection' in " << dict.name() << ": "
+                    << e.what() << exit(FatalIOError);
+            }
+        }
+    }
+    Info<< "demCloud " << cloudName_ << ": dragSource "
+        << (semiImplicit_ ? "semiImplicit" : "explicit")
+        << ", particleMotion " << (frozen_ ? "frozen" : "moving") << endl;
+
     readState();
+    if (coupling_ == couplingType::voidFraction)
+    {
+        updateVoidFraction();
+    }
 }
 
 
@@ -745,6 +786,20 @@ void Foam::demCloud::computeDrag()
         );
         const double u[3] = {Ug.x(), Ug.y(), Ug.z()};
         double Re = 0;
+        if (coupling_ == couplingType::voidFraction)
+        {
+            // Di Felice (1994) at the gas fraction of the particle's cell
+            // (of the start of the gas step)
+            const scalar a = alphac_[celli];
+            pneuBend::dem::drag::dragForceDiFelice
+            (
+                u, v + 3*i, r[i], rhoGas_, muGas_, a, f + 3*i, &Re
+            );
+            stepMaxRe_ = max(stepMaxRe_, Re);
+            dragCoefficient_[i] =
+                pneuBend::dem::drag::diFeliceCoefficient(Re, r[i], muGas_, a);
+            continue;
+        }
         pneuBend::dem::drag::dragForce
         (
             u, v + 3*i, r[i], rhoGas_, muGas_, f + 3*i, &Re
@@ -789,7 +844,13 @@ void Foam::demCloud::evolve()
     }
     stepMaxRe_ = 0;
 
-    for (label k = 0; k < nSub; ++k)
+    // Frozen particles: no DEM step; the drag of the fixed particles once
+    // per gas step (booked below as f dt_f)
+    if (frozen_)
+    {
+        computeDrag();
+    }
+    for (label k = 0; k < nSub && !frozen_; ++k)
     {
         try
         {
@@ -842,6 +903,18 @@ void Foam::demCloud::evolve()
                 << p.position[2] << "): " << p.reason.c_str() << endl;
         }
     }
+    if (frozen_)
+    {
+        const std::size_t n = core_->size();
+        const std::uint64_t* ids = core_->ids();
+        const double* F = core_->externalForces();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const vector impulse(dtf*F[3*i], dtf*F[3*i + 1], dtf*F[3*i + 2]);
+            cellImpulse_[cellOfId_[ids[i]]] += impulse;
+            stepParticleImpulse_ += impulse;
+        }
+    }
     core_->resetExternalImpulse();
     totalParticleImpulse_ += stepParticleImpulse_;
 
@@ -849,7 +922,8 @@ void Foam::demCloud::evolve()
     // cell, the fraction of the slip the gas of a cell loses to its
     // particles in one gas step (explicit drag source: must stay well below 1)
     stepCouplingNumber_ = 0;
-    if (coupling_ == couplingType::voidFree)
+    cellDragCoefficient_ = 0;
+    if (twoWay())
     {
         scalarField cellCoefficient(mesh_.nCells(), Zero);
         const std::size_t n = min(core_->size(), dragCoefficient_.size());
@@ -858,9 +932,15 @@ void Foam::demCloud::evolve()
         {
             cellCoefficient[cellOfId_[ids[i]]] += dragCoefficient_[i];
         }
+        cellDragCoefficient_ = cellCoefficient;
         stepCouplingNumber_ =
             gMax(cellCoefficient/(rhoGas_*mesh_.V()))*dtf;
         maxCouplingNumber_ = max(maxCouplingNumber_, stepCouplingNumber_);
+    }
+
+    if (coupling_ == couplingType::voidFraction)
+    {
+        updateVoidFraction();
     }
 
     stepSubSteps_ = nSub;
@@ -905,7 +985,7 @@ void Foam::demCloud::evolve()
 void Foam::demCloud::setMomentumSource(volVectorField& S)
 {
     const scalar dtf = mesh_.time().deltaTValue();
-    if (coupling_ == couplingType::voidFree)
+    if (twoWay())
     {
         S.primitiveFieldRef() = cellImpulse_/(dtf*mesh_.V());
     }
@@ -932,7 +1012,7 @@ void Foam::demCloud::setMomentumSource(volVectorField& S)
             << cu << " at " << mesh_.C()[cu] << endl;
     }
 
-    if (coupling_ == couplingType::voidFree)
+    if (twoWay())
     {
         const vector sourceImpulse =
             gSum(S.primitiveField()*mesh_.V())*dtf;
@@ -947,6 +1027,71 @@ void Foam::demCloud::setMomentumSource(volVectorField& S)
             << sourceImpulse << " N s, relative difference " << error
             << endl;
     }
+}
+
+
+void Foam::demCloud::updateVoidFraction()
+{
+    // Particle volume into the cell of its centre (the cell the drag uses)
+    scalarField alphap(mesh_.nCells(), Zero);
+    const std::size_t n = core_->size();
+    const std::uint64_t* ids = core_->ids();
+    const double* x = core_->positions();
+    const double* r = core_->radii();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const std::size_t id = std::size_t(ids[i]);
+        if (cellOfId_.size() <= id)
+        {
+            cellOfId_.resize(max(id + 1, 2*cellOfId_.size()), -1);
+        }
+        const point position(x[3*i], x[3*i + 1], x[3*i + 2]);
+        const label celli = locate(position, cellOfId_[id]);
+        cellOfId_[id] = celli;
+        alphap[celli] +=
+            4.0/3.0*constant::mathematical::pi*r[i]*r[i]*r[i];
+    }
+    alphap /= mesh_.V();
+    label nCapped = 0;
+    forAll(alphap, celli)
+    {
+        if (alphap[celli] > maxParticleFraction)
+        {
+            alphap[celli] = maxParticleFraction;
+            ++nCapped;
+        }
+    }
+    if (nCapped > 0)
+    {
+        ++cappedSteps_;
+        WarningInFunction
+            << nCapped << " cells with a particle volume fraction above "
+            << maxParticleFraction << " (capped) at t = "
+            << mesh_.time().value() << " s: cells smaller than a few"
+            << " particles?" << endl;
+    }
+    alphac_ = 1.0 - alphap;
+}
+
+
+void Foam::demCloud::setVoidFraction(volScalarField& alphac) const
+{
+    alphac.primitiveFieldRef() = alphac_;
+    alphac.correctBoundaryConditions();
+}
+
+
+void Foam::demCloud::setDragCoefficient(volScalarField& K) const
+{
+    if (twoWay())
+    {
+        K.primitiveFieldRef() = cellDragCoefficient_/mesh_.V();
+    }
+    else
+    {
+        K.primitiveFieldRef() = Zero;
+    }
+    K.correctBoundaryConditions();
 }
 
 

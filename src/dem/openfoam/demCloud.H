@@ -59,6 +59,28 @@ Description
     7 m/s and 1e-4 s), below the cell size (>= 1.5 mm).  The gas sees -S/rho.
     coupling oneWay: drag on the particles, S = 0; none: no drag, S = 0.
 
+    coupling voidFraction: as voidFree, and the particle volume fraction
+    alpha_p of each cell (the volume of every particle assigned to the cell
+    of its centre, capped at maxParticleFraction = 0.65 with a Warning)
+    gives the gas fraction alphac = 1 - alpha_p (setVoidFraction; the solver
+    solves the alphac-weighted equations and writes alphac).  Drag: Di Felice
+    (1994), the single-sphere law of the superficial slip alphac (u - v)
+    times alphac^(-chi), Re_p = alphac rho_g D |u - v|/mu_g (DragLaw.hpp),
+    at alphac of the particle's cell at the start of the gas step.
+
+    dragSource semiImplicit: setDragCoefficient gives K = sum(f/|u - v|)/V
+    per cell [kg/m^3/s] (at the last drag evaluation of the step); the
+    solver keeps S and treats its change with the gas velocity implicitly,
+    S - K u^n + K u^(n+1) (see pneuBendFoam's bodyForceFlux.H).
+    explicit: S alone.
+
+    particleMotion frozen: the particles are not moved (no DEM sub-step, no
+    contacts); their drag is evaluated once per gas step at their fixed
+    positions and velocities and booked as f dt_f (fixed packed beds).
+    manualInjection: a particle file (x y z vx vy vz wx wy wz radius per
+    line, '#' comments; relative paths from the case), added at a fresh
+    start (not on a restart, whose demState has them).
+
     Checks: the core's time-step check (Rayleigh time of the smallest
     particle, Hertz contact time at maxImpactSpeed) is reported at start-up;
     an "error" status stops with FatalIOError on timeStep, a "warning" is a
@@ -95,9 +117,10 @@ Usage
     constant/cloudProperties:
     \verbatim
     cloudName           demCloud;     // lagrangian/<cloudName>
-    coupling            voidFree;     // voidFree | oneWay | none
-                                      // (voidFraction: not yet implemented)
-    dragSource          explicit;     // explicit (semiImplicit: not yet implemented)
+    coupling            voidFree;     // voidFree | voidFraction | oneWay | none
+    dragSource          explicit;     // explicit | semiImplicit
+    particleMotion      moving;       // optional: moving | frozen
+    manualInjection     "constant/bed.particles";  // optional particle file
     interpolation       cellPoint;    // cell | cellPoint
     timeStep            1e-6;         // DEM sub-step [s]; deltaT/timeStep
                                       // must be an integer (to 1e-6)
@@ -212,7 +235,7 @@ class demCloud
 {
 public:
 
-    enum class couplingType { voidFree, oneWay, none };
+    enum class couplingType { voidFree, voidFraction, oneWay, none };
     enum class interpolationType { cell, cellPoint };
 
     static const Enum<couplingType> couplingTypeNames;
@@ -220,6 +243,9 @@ public:
 
     //- Name of the dictionary in constant/
     static const word dictName;
+
+    //- Cap of the particle volume fraction of a cell (coupling voidFraction)
+    static const scalar maxParticleFraction;
 
 
 private:
@@ -280,6 +306,24 @@ private:
         //- f/|u - v| of each particle at the last drag evaluation [kg/s]
         std::vector<double> dragCoefficient_;
 
+        // Coupling options (voidFraction, semiImplicit, frozen particles)
+
+            //- dragSource semiImplicit
+            bool semiImplicit_ = false;
+
+            //- particleMotion frozen
+            bool frozen_ = false;
+
+            //- Gas volume fraction per cell (coupling voidFraction)
+            scalarField alphac_;
+
+            //- Sum of f/|u - v| of the particles of each cell at the end of
+            //  the last gas step [kg/s]
+            scalarField cellDragCoefficient_;
+
+            //- Gas steps with a capped particle volume fraction
+            label cappedSteps_ = 0;
+
 
     // Private Member Functions
 
@@ -294,6 +338,17 @@ private:
 
         //- The drag callback of every sub-step
         void computeDrag();
+
+        //- alphac_ from the particles' volumes in their cells
+        void updateVoidFraction();
+
+        //- Two-way coupled (voidFree or voidFraction)
+        bool twoWay() const
+        {
+            return
+                coupling_ == couplingType::voidFree
+             || coupling_ == couplingType::voidFraction;
+        }
 
         //- Writes the lagrangian cloud of the current time
         void writeLagrangian() const;
@@ -350,6 +405,19 @@ public:
         //- Sets S = particles' drag impulse/(dt V) of the last evolve()
         //  (zero for oneWay/none) and logs the momentum balance
         void setMomentumSource(volVectorField& S);
+
+        //- dragSource semiImplicit
+        bool semiImplicit() const
+        {
+            return semiImplicit_;
+        }
+
+        //- Sets the gas volume fraction 1 - alpha_p (coupling voidFraction)
+        void setVoidFraction(volScalarField& alphac) const;
+
+        //- Sets K = sum(f/|u - v|)/V_cell [kg/m^3/s] of the particles of each
+        //  cell at the end of the last evolve() (zero for oneWay/none)
+        void setDragCoefficient(volScalarField& K) const;
 
         //- Writes the cloud and the restart state at write times
         void write() const;

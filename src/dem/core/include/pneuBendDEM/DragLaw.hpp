@@ -57,6 +57,49 @@ inline void dragForce(const double u[3], const double v[3], double radius, doubl
     if (reynolds) *reynolds = Re;
 }
 
+// ---------------------------------------------------------------------------
+// Di Felice (1994) voidage correction (coupling voidFraction of the OpenFOAM adapter).
+//
+//   Re_p = alpha_c rho_g D |u - v| / mu_g      (superficial slip alpha_c (u - v))
+//   f    = 1/2 C_D(Re_p) rho_g pi R^2 alpha_c^2 |u - v| (u - v) alpha_c^(-chi)
+//   chi  = 3.7 - 0.65 exp(-(1.5 - log10 Re_p)^2 / 2)
+//
+// i.e. the single-sphere drag of the superficial slip alpha_c (u - v) times alpha_c^(-chi),
+// with C_D the Schiller-Naumann law above. alpha_c = 1 gives dragForce exactly (chi does not
+// matter there). Di Felice, R. (1994) Int. J. Multiphase Flow 20, 153-159. The force is the
+// drag WITHOUT the pressure-gradient (buoyancy-type) force, i.e. for the gas momentum form
+// alpha_c (-grad p) + ... - sum(f)/V (set II / "model A" of Zhou et al. 2010).
+
+/// Di Felice exponent chi(Re_p); Re_p -> 0 gives 3.7.
+inline double diFeliceExponent(double Rep)
+{
+    if (!(Rep > 0.0)) return 3.7;
+    const double a = 1.5 - std::log10(Rep);
+    return 3.7 - 0.65 * std::exp(-0.5 * a * a);
+}
+
+/// Drag f/|u - v| [kg/s] of the Di Felice law: 1/4 (C_D Re_p) pi mu_g R alpha_c^(1 - chi).
+/// (1/2 C_D rho pi R^2 alpha_c^2 |w| = 1/4 (C_D Re_p) pi mu R alpha_c, Re_p = alpha_c rho D |w|/mu.)
+inline double diFeliceCoefficient(double Rep, double radius, double gasViscosity, double voidFraction)
+{
+    return 0.25 * dragCoefficientTimesRe(Rep) * 3.14159265358979323846 * gasViscosity * radius
+           * std::pow(voidFraction, 1.0 - diFeliceExponent(Rep));
+}
+
+/// Di Felice drag force [N] at gas volume fraction voidFraction in (0, 1]; returns Re_p
+/// (superficial, as above) through `reynolds` if non-null.
+inline void dragForceDiFelice(const double u[3], const double v[3], double radius, double gasDensity,
+                              double gasViscosity, double voidFraction, double force[3],
+                              double* reynolds = nullptr)
+{
+    const double slip[3] = {u[0] - v[0], u[1] - v[1], u[2] - v[2]};
+    const double slipSpeed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
+    const double Rep = reynoldsNumber(voidFraction * slipSpeed, radius, gasDensity, gasViscosity);
+    const double coefficient = diFeliceCoefficient(Rep, radius, gasViscosity, voidFraction);
+    for (int k = 0; k < 3; ++k) force[k] = coefficient * slip[k];
+    if (reynolds) *reynolds = Rep;
+}
+
 } // namespace drag
 } // namespace dem
 } // namespace pneuBend

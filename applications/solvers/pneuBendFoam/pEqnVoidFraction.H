@@ -1,0 +1,75 @@
+// Pressure, coupling voidFraction: the gas continuity
+//     ddt(alphac) + div(alphacf phi) = 0
+// with the face flux phi = phiHbyA - alphacf rAUf snGrad(p_rgh) |Sf|
+// (the alphac-weighted pressure gradient of UEqnVoidFraction.H), as in
+// DPMFoam's laplacian(alphacf*rAUcf, p) == ddt(alphac) + div(alphacf*phiHbyA)
+// with its pressure coefficient alphacf rAUf here.
+
+volScalarField rAU(1.0/UEqn.A());
+surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
+volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p_rgh));
+
+if (pimple.nCorrPISO() <= 1)
+{
+    tUEqn.clear();
+}
+
+surfaceScalarField phiForces("phiForces", rAUf*phiBodyForces);
+
+surfaceScalarField phiHbyA
+(
+    "phiHbyA",
+    fvc::flux(HbyA)
+  + alphacf*rAUf*fvc::ddtCorr(U, phi)
+  + phiForces
+);
+
+if (p_rgh.needReference())
+{
+    adjustPhi(phiHbyA, U, p_rgh);
+}
+
+// Coefficient of snGrad(p_rgh) |Sf| in the face flux
+surfaceScalarField Dp("Dp", alphacf*rAUf);
+
+// Update the fixedFluxPressure conditions for flux consistency
+constrainPressure(p_rgh, U, phiHbyA, Dp);
+
+while (pimple.correctNonOrthogonal())
+{
+    fvScalarMatrix pEqn
+    (
+        fvm::laplacian(alphacf*Dp, p_rgh)
+     ==
+        fvc::ddt(alphac) + fvc::div(alphacf*phiHbyA)
+    );
+
+    pEqn.setReference(pRefCell, pRefValue);
+
+    pEqn.solve(mesh.solver(p_rgh.select(pimple.finalInnerIter())));
+
+    if (pimple.finalNonOrthogonalIter())
+    {
+        phi = phiHbyA - pEqn.flux()/alphacf;
+
+        p_rgh.relax();
+
+        U = HbyA + rAU*(particleBodyForce - alphac*fvc::grad(p_rgh));
+        U.correctBoundaryConditions();
+        fvOptions.correct(U);
+    }
+}
+
+alphaPhi = alphacf*phi;
+
+{
+    const volScalarField contErr(fvc::ddt(alphac) + fvc::div(alphaPhi));
+    const scalar dt = runTime.deltaTValue();
+    Info<< "gas continuity error (voidFraction): sum local = "
+        << dt*gSum(mag(contErr)().primitiveField()*mesh.V())/gSum(mesh.V())
+        << ", global = "
+        << dt*gSum(contErr.primitiveField()*mesh.V())/gSum(mesh.V())
+        << endl;
+}
+
+p = p_rgh + gh;
