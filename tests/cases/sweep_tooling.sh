@@ -26,12 +26,24 @@ import math, os, re, sys
 expected = {'gasVelocity': 4, 'solidsFlux': 3, 'bendRadius': 3, 'bendRadiusNoCollisions': 3}
 ok = True
 for sweep, n in expected.items():
-    rows = [l for l in open('runs/%s/summary.md' % sweep) if l.startswith('| ') and not l.startswith('| member')]
+    rows = [l for l in open('runs/%s/summary.md' % sweep)
+            if l.startswith('| ') and not l.startswith(('| member', '| ---'))]
     values = [float(v) for row in rows for v in row.split('|')[4:6]]
     plots = os.listdir('runs/%s/plots' % sweep)
     good = len(rows) == n and all(math.isfinite(v) and v > 0 for v in values) and len(plots) >= 2
     print('%-24s %d rows (expected %d), %d figures: %s' % (sweep, len(rows), n, len(plots), 'ok' if good else 'FAIL'))
     ok &= good
+# The gas-velocity members really run at their inlet velocities
+for member, U in (('U10.6', 10.6), ('U16', 16.0)):
+    text = open('runs/gasVelocity/%s/0/U' % member).read()
+    good = re.search(r'value\s+uniform\s*\(\s*%g\s+0\s+0\s*\)' % U, text) is not None
+    print('%-8s inlet velocity %g m/s in 0/U: %s' % (member, U, 'ok' if good else 'FAIL'))
+    ok &= good
+drops = [float(l.split('|')[4]) for l in open('runs/gasVelocity/summary.md')
+         if l.startswith('| U')]
+good = drops == sorted(drops) and drops[0] < drops[-1]
+print('pressure drop rises with the gas velocity: %s %s' % (drops, 'ok' if good else 'FAIL'))
+ok &= good
 # The R/D members: hydrostatic head rho g (R + Lv) from the pressure drop file
 for member, RbyD in (('RbyD1', 1.0), ('RbyD1.5', 1.5), ('RbyD3', 3.0)):
     last = [l for l in open('runs/bendRadius/%s/postProcessing/pressureDrop/0/pressureDrop.dat' % member)
