@@ -8,6 +8,8 @@
 #include "pneuBendDEM/DragLaw.hpp"
 
 #include "wallPolyPatch.H"
+#include "surfaceFields.H"
+#include "calculatedFvPatchFields.H"
 #include "passiveParticleCloud.H"
 #include "IOField.H"
 #include "OFstream.H"
@@ -252,6 +254,7 @@ Foam::demCloud::demCloud
             << " DEM yet)" << exit(FatalError);
     }
     construct(g);
+    createWallWear();
 
     // Run analysis (cloudAnalysis/cloudAnalysis.H)
     if (dict_.found("analysis"))
@@ -538,6 +541,7 @@ void Foam::demCloud::construct(const vector& g)
         {
             core_->addWalls(patchFaces(patches[patchi]));
         }
+        wallPatches_ = wallPatches;
         for (const word& name : outletNames)
         {
             const label patchi = patchIndex(mesh_, dict, "outlets", name);
@@ -966,6 +970,7 @@ void Foam::demCloud::evolve()
     {
         analysis_->update(cellOfId_);
     }
+    addWallWear();
 
     if (gasSteps_ % checkInterval_ == 0)
     {
@@ -1169,6 +1174,68 @@ void Foam::demCloud::writeState() const
     os.writeEntry("totalParticleImpulse", totalParticleImpulse_);
     os.writeEntry("ids", ids);
     os.writeEntry("cells", cells);
+}
+
+
+void Foam::demCloud::createWallWear()
+{
+    const wordList names
+    ({
+        "wallImpacts", "wallImpactEnergy", "wallNormalWork",
+        "wallTangentialWork"
+    });
+    const dimensionSet perArea(dimless/dimArea);
+    const dimensionSet energyPerArea(dimEnergy/dimArea);
+    wallWear_.setSize(names.size());
+    forAll(names, i)
+    {
+        wallWear_.set
+        (
+            i,
+            new volScalarField
+            (
+                IOobject
+                (
+                    names[i],
+                    mesh_.time().timeName(),
+                    mesh_,
+                    IOobject::READ_IF_PRESENT,
+                    IOobject::AUTO_WRITE
+                ),
+                mesh_,
+                dimensionedScalar(i == 0 ? perArea : energyPerArea, Zero),
+                calculatedFvPatchScalarField::typeName
+            )
+        );
+    }
+}
+
+
+void Foam::demCloud::addWallWear()
+{
+    const std::vector<pneuBend::coupling::WallWearData> wear =
+        core_->takeWallWear();
+    if (wear.empty())
+    {
+        return;
+    }
+    std::size_t corei = 0;
+    for (const label patchi : wallPatches_)
+    {
+        const scalarField& magSf = mesh_.magSf().boundaryField()[patchi];
+        scalarField& impacts = wallWear_[0].boundaryFieldRef()[patchi];
+        scalarField& energy = wallWear_[1].boundaryFieldRef()[patchi];
+        scalarField& normalWork = wallWear_[2].boundaryFieldRef()[patchi];
+        scalarField& tangentialWork = wallWear_[3].boundaryFieldRef()[patchi];
+        forAll(magSf, facei)
+        {
+            const pneuBend::coupling::WallWearData& w = wear[corei++];
+            impacts[facei] += scalar(w.impacts)/magSf[facei];
+            energy[facei] += w.impactEnergy/magSf[facei];
+            normalWork[facei] += w.normalWork/magSf[facei];
+            tangentialWork[facei] += w.tangentialWork/magSf[facei];
+        }
+    }
 }
 
 

@@ -99,6 +99,14 @@ Description
         accumulator, mass account), and <time>/uniform/demCloudState (the
         adapter's time offset, particle cells and counters).  A run started
         from that time continues exactly.
+      - the wall wear map: volScalarFields whose wall-patch values are,
+        per unit face area and accumulated over the run (read back on a
+        restart), the particle-wall impacts (wallImpacts [1/m^2]), the
+        normal kinetic energy brought at onset, 1/2 m vn^2
+        (wallImpactEnergy [J/m^2]), and the work of the normal and of the
+        tangential contact force (wallNormalWork, wallTangentialWork
+        [J/m^2]; see pneuBendDEM/WallWear.hpp).  ParaView shows them on the
+        wall patch.
 
     Coupling number (logged each gas step): dt_f sum_i(f_i/|u - v_i|)/(rho_g V)
     of the worst cell, the fraction of its slip the gas of a cell gives to its
@@ -275,6 +283,15 @@ private:
         //- Run analysis (optional sub-dictionary 'analysis')
         std::unique_ptr<cloudAnalysis> analysis_;
 
+        //- The wall patches given to the core, in its face order
+        labelList wallPatches_;
+
+        //- Wall wear map, accumulated over the run per unit face area
+        //  (boundary values on the wall patches; restart reads them back):
+        //  wallImpacts [1/m^2], wallImpactEnergy (1/2 m vn^2 at onsets),
+        //  wallNormalWork, wallTangentialWork [J/m^2]
+        PtrList<volScalarField> wallWear_;
+
         //- Cell of each particle by DEM id (-1: none)
         std::vector<label> cellOfId_;
 
@@ -326,6 +343,12 @@ private:
 
 
     // Private Member Functions
+
+        //- Creates (or, on a restart, reads) the wall wear fields
+        void createWallWear();
+
+        //- Adds the core's wall wear of the last gas step to the fields
+        void addWallWear();
 
         //- Builds the core from the mesh and the dictionary
         void construct(const vector& g);

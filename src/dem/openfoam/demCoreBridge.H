@@ -153,6 +153,14 @@ struct ContactTotalsData
     double ppOnsetSpeedMax, pwOnsetSpeedMax;
 };
 
+//- Wear of one wall face (see pneuBendDEM/WallWear.hpp): impacts, impact
+//  energy 1/2 m vn^2 [J], normal and tangential work [J]
+struct WallWearData
+{
+    std::uint64_t impacts;
+    double impactEnergy, normalWork, tangentialWork;
+};
+
 //- One contact onset: region, wall or not, approach speed -vn [m/s], point
 struct ContactOnsetData
 {
@@ -269,6 +277,10 @@ public:
 
         //- Zeroes the totals and the onset log
         void resetContactStatistics();
+
+        //- Wear of each wall face (in the order of the addWalls faces)
+        //  since the last call, which resets it
+        std::vector<WallWearData> takeWallWear();
 
         //- Smallest and largest radius the injector can create
         double minInjectableRadius() const;

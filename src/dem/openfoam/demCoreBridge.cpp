@@ -360,6 +360,23 @@ TimeStepData DEMCore::checkTimeStep(double dt, double maxImpactSpeed) const
 }
 
 
+std::vector<WallWearData> DEMCore::takeWallWear()
+{
+    const std::vector<dem::WallFaceWear>& wear = impl_->system.wallWear();
+    std::vector<WallWearData> result(wear.size());
+    for (std::size_t facei = 0; facei < wear.size(); ++facei)
+    {
+        result[facei] =
+        {
+            wear[facei].impacts, wear[facei].impactEnergy,
+            wear[facei].normalWork, wear[facei].tangentialWork
+        };
+    }
+    impl_->system.resetWallWear();
+    return result;
+}
+
+
 std::size_t DEMCore::wallFacetCount() const
 {
     return impl_->system.walls().facetCount();

@@ -560,6 +560,9 @@ void DEMSystem::wallForces(double tangentialIncrementTime)
         }
         return;
     }
+    if constexpr (record) {
+        if (wallWear_.size() != walls_.faceCount()) resetWallWear();
+    }
     const bool clip = settings_.contactModel.clipNormalForce;
     const double cosMerge = cosWallMergeAngle_;
     const std::size_t n = particles_.ownedCount();
@@ -694,6 +697,14 @@ void DEMSystem::wallForces(double tangentialIncrementTime)
             maxRatio = std::max(maxRatio, overlap / radius);
             wallNormalForce_[i] += std::abs(contact.normalForce);
             if constexpr (record) {
+                WallFaceWear& wear = wallWear_[static_cast<std::size_t>(facet.face)];
+                if (onset) {
+                    ++wear.impacts;
+                    wear.impactEnergy += 0.5 * mass * normalVelocity * normalVelocity;
+                }
+                wear.normalWork += std::abs(contact.normalForce * normalVelocity) * tangentialIncrementTime;
+                wear.tangentialWork +=
+                    std::abs(contact.tangentialForce.dot(tangentialVelocity)) * tangentialIncrementTime;
                 const Vec3 point = x - lever * normal;
                 const int region = classify({point, normal, true, facet.patch, particles_.id[i]});
                 if (region >= 0 && static_cast<std::size_t>(region) < statistics_.regions.size()) {

@@ -44,6 +44,7 @@
 #include "pneuBendDEM/ParticleStore.hpp"
 #include "pneuBendDEM/TimeStepCheck.hpp"
 #include "pneuBendDEM/WallMesh.hpp"
+#include "pneuBendDEM/WallWear.hpp"
 
 #include <functional>
 #include <iosfwd>
@@ -157,6 +158,10 @@ public:
     const std::vector<std::uint8_t>& wallContactCount() const { return wallContactCount_; }
     /// Normal force magnitude of each particle's wall contacts summed, last evaluation [N].
     const std::vector<double>& wallNormalForce() const { return wallNormalForce_; }
+    /// Wear per wall face (index of the face over all walls().addSurface calls) since the
+    /// last resetWallWear(); recorded with the contact statistics (empty before a step).
+    const std::vector<WallFaceWear>& wallWear() const { return wallWear_; }
+    void resetWallWear() { wallWear_.assign(walls_.faceCount(), WallFaceWear{}); }
 
     double kineticEnergy() const;    ///< translational + rotational [J]
     double potentialEnergy() const;  ///< -sum m g . x [J]
@@ -225,6 +230,7 @@ private:
     std::vector<std::size_t> flaggedLost_;
     std::vector<std::uint8_t> wallContactCount_;
     std::vector<double> wallNormalForce_;
+    std::vector<WallFaceWear> wallWear_;
     std::vector<ParticleInit> createdBuffer_;
     std::vector<std::size_t> nearInjectorBuffer_;
     double elasticEnergy_ = 0.0;
