@@ -7,7 +7,8 @@
 # per member with finite pressure drops, its figures exist, the R/D members'
 # meshes and outlet heights follow the geometry (hydrostatic head
 # rho g (R + Lv) within 1 %), and the collision-free members have
-# particle-particle contacts switched off.
+# particle-particle contacts switched off; the overlays of the run analysis
+# (pneuBendPlot) are made for every sweep.
 #------------------------------------------------------------------------------
 mkdir pneumaticBend
 cp -r "$PNEUBEND_TUTORIALS/pneumaticBend/caseFunctions" \
@@ -30,7 +31,8 @@ for sweep, n in expected.items():
             if l.startswith('| ') and not l.startswith(('| member', '| ---'))]
     values = [float(v) for row in rows for v in row.split('|')[4:6]]
     plots = os.listdir('runs/%s/plots' % sweep)
-    good = len(rows) == n and all(math.isfinite(v) and v > 0 for v in values) and len(plots) >= 2
+    good = len(rows) == n and all(math.isfinite(v) and v > 0 for v in values) \
+        and {'pressureDropHistory.png', 'pressureDrop.png', 'holdUp.png'} <= set(plots)
     print('%-24s %d rows (expected %d), %d figures: %s' % (sweep, len(rows), n, len(plots), 'ok' if good else 'FAIL'))
     ok &= good
 # The gas-velocity members really run at their inlet velocities
