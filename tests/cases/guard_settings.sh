@@ -11,6 +11,8 @@
 #   - a gas step that is no whole multiple of the DEM sub-step
 #   - a runaway state during the run (injection at 500 m/s against the
 #     state check's speed limit of 200 m/s), caught at the first check
+#   - a diverging gas (Courant number past maxCourantDivergence), and a
+#     warning with the safe time step for a Courant number above 1
 #------------------------------------------------------------------------------
 . "$PNEUBEND_DIR/tests/cases/coupled_functions"
 mkdir template
@@ -55,5 +57,27 @@ runaway() {
     set_ checkInterval 1 constant/cloudProperties
 }
 expectRefusal runawayState "exceeds speedLimit" runaway
+
+# The gas: a Courant number above 1 in PISO mode is warned about with the
+# safe time step; one past maxCourantDivergence stops the run (the limit is
+# lowered to 5 here so that the coarse case at Co ~ 10 trips it)
+gasCourant() {
+    set_ deltaT 4e-3 system/controlDict
+    set_ endTime 0.02 system/controlDict
+}
+gasDiverged() {
+    gasCourant
+    foamDictionary -entry PIMPLE/maxCourantDivergence -add 5 system/fvSolution
+}
+expectRefusal gasDiverged "The gas flow diverged at t = .* Courant number .* > 5" gasDiverged
+rm -rf gasCourantWarning
+cp -r template gasCourantWarning
+(cd gasCourantWarning && gasCourant > /dev/null && pneuBendFoam > log.pneuBendFoam 2>&1)
+if grep -qE "Maximum Courant number .* > 1 .* use deltaT < " gasCourantWarning/log.pneuBendFoam; then
+    echo "ok   gasCourantWarning: $(grep -m1 -E 'Maximum Courant number' gasCourantWarning/log.pneuBendFoam | cut -c1-150)"
+else
+    echo "FAIL gasCourantWarning: no warning for a Courant number above 1"
+    failures=$((failures + 1))
+fi
 
 [ "$failures" -eq 0 ] && echo PASS || { echo "FAIL: $failures variants"; exit 1; }

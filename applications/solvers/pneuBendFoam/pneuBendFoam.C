@@ -92,12 +92,26 @@ int main(int argc, char *argv[])
 
     turbulence->validate();
 
+    // Gas stability guards (gasStabilityCheck.H)
+    const scalar maxCourantDivergence =
+        pimple.dict().lookupOrDefault<scalar>("maxCourantDivergence", 100);
+    if (maxCourantDivergence <= 1)
+    {
+        FatalIOErrorInFunction(pimple.dict())
+            << "Entry 'maxCourantDivergence' in " << pimple.dict().name()
+            << " must be > 1 (default 100), found " << maxCourantDivergence
+            << exit(FatalIOError);
+    }
+    bool courantWarned = false;
+    scalar courantSafeDeltaT = runTime.deltaTValue();
+
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.run())
     {
         #include "readTimeControls.H"
         #include "CourantNo.H"
+        #include "gasStabilityCheck.H"
         #include "setDeltaT.H"
 
         ++runTime;

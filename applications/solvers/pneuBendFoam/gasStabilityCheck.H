@@ -1,0 +1,35 @@
+// Gas stability guards, after CourantNo.H each time step:
+// - PISO mode (one outer corrector) is stable only below a Courant number of
+//   about 1: above it a warning with the safe time step, once;
+// - a Courant number past maxCourantDivergence (default 100; the cases run
+//   at about 1) means the gas has diverged: stop with the diagnosis instead
+//   of writing garbage.
+if (!std::isfinite(CoNum) || CoNum > maxCourantDivergence)
+{
+    FatalErrorInFunction
+        << "The gas flow diverged at t = " << runTime.timeName()
+        << " s: maximum Courant number " << CoNum << " > "
+        << maxCourantDivergence << " ('maxCourantDivergence' in "
+        << pimple.dict().name() << ")." << nl
+        << "    Reduce 'deltaT' in system/controlDict (the safe value for"
+        << " one outer corrector is below " << courantSafeDeltaT
+        << " s, a Courant number of 1) or raise 'nOuterCorrectors'."
+        << exit(FatalError);
+}
+if (CoNum > 1 && pimple.nCorrPIMPLE() == 1)
+{
+    if (!courantWarned)
+    {
+        WarningInFunction
+            << "Maximum Courant number " << CoNum << " > 1 at t = "
+            << runTime.timeName() << " s with nOuterCorrectors 1 (PISO"
+            << " mode), which is not stable there: use deltaT < "
+            << runTime.deltaTValue()/CoNum << " s or nOuterCorrectors >= 2"
+            << endl;
+        courantWarned = true;
+    }
+}
+else
+{
+    courantSafeDeltaT = runTime.deltaTValue()/max(CoNum, SMALL);
+}
