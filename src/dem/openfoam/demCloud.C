@@ -286,6 +286,7 @@ void Foam::demCloud::construct(const vector& g)
             "cloudName", "coupling", "dragSource", "interpolation",
             "timeStep", "injectionStartTime", "maxImpactSpeed",
             "checkInterval", "skin", "contactModel", "particle", "wall",
+            "voidFreeSolidsFractionLimit",
             "particleParticle", "particleWall", "injection", "outlets",
             "wallPatches", "debugCell", "debugSource", "analysis",
             "particleMotion", "manualInjection"
@@ -321,6 +322,8 @@ void Foam::demCloud::construct(const vector& g)
     maxImpactSpeed_ = dict.found("maxImpactSpeed")
         ? readPositive(dict, "maxImpactSpeed") : 15.0;
     checkInterval_ = dict.getOrDefault<label>("checkInterval", 100);
+    voidFreeSolidsFractionLimit_ = dict.found("voidFreeSolidsFractionLimit")
+        ? readScalarInRange(dict, "voidFreeSolidsFractionLimit", 0, 1) : 0.1;
     if (checkInterval_ < 1)
     {
         FatalIOErrorInFunction(dict)
@@ -558,6 +561,8 @@ void Foam::demCloud::construct(const vector& g)
             << "In " << dict.name() << ": " << e.what()
             << " (parameter " << e.parameter() << ")" << exit(FatalIOError);
     }
+
+    reportRegime(settings.particleDensity, injection, inletPatch, inletArea);
 
     // Sub-step check
     const TimeStepData ts = core_->checkTimeStep(timeStep_, maxImpactSpeed_);
@@ -983,6 +988,34 @@ void Foam::demCloud::evolve()
                 << "    (reduce 'timeStep' in " << dict_.name()
                 << " or check the materials)" << exit(FatalError);
         }
+
+        // The regime from the state: the peak local solids fraction
+        // decides whether the void-free gas is adequate
+        if (core_->size())
+        {
+            const scalarField alphap(particleVolumeFraction());
+            const label peakCell = findMax(alphap);
+            Info<< "demCloud " << cloudName_ << " regime: peak local solids"
+                << " fraction " << alphap[peakCell] << " (cell " << peakCell
+                << ", volume " << mesh_.V()[peakCell] << " m^3), mean "
+                << gSum(alphap*mesh_.V())/gSum(mesh_.V()) << endl;
+            if
+            (
+                coupling_ == couplingType::voidFree
+             && alphap[peakCell] > voidFreeSolidsFractionLimit_
+             && !voidFreeWarned_
+            )
+            {
+                WarningInFunction
+                    << "Peak local solids fraction " << alphap[peakCell]
+                    << " > " << voidFreeSolidsFractionLimit_
+                    << " ('voidFreeSolidsFractionLimit' in " << dict_.name()
+                    << ") with coupling voidFree: the gas displaced by the"
+                    << " particles is no longer negligible there; consider"
+                    << " coupling voidFraction" << endl;
+                voidFreeWarned_ = true;
+            }
+        }
     }
 }
 
@@ -1035,7 +1068,60 @@ void Foam::demCloud::setMomentumSource(volVectorField& S)
 }
 
 
-void Foam::demCloud::updateVoidFraction()
+void Foam::demCloud::reportRegime
+(
+    const scalar particleDensity,
+    const pneuBend::coupling::InjectionData& injection,
+    const label inletPatch,
+    const scalar inletArea
+) const
+{
+    // The dimensionless numbers that decide the models, from the case
+    const volVectorField& U = mesh_.lookupObject<volVectorField>("U");
+    const scalar gasVolumeFlow =
+        -gSum(U.boundaryField()[inletPatch] & mesh_.Sf().boundaryField()[inletPatch]);
+    const scalar gasVelocity = gasVolumeFlow/inletArea;
+    const scalar pipeDiameter =
+        std::sqrt(4*inletArea/constant::mathematical::pi);
+    const scalar meanRadius =
+        injection.sizeType == "fixed" ? injection.radius
+      : injection.sizeType == "uniform"
+      ? 0.5*(injection.minRadius + injection.maxRadius)
+      : injection.meanRadius;
+    const vector injectionVelocity
+    (
+        injection.velocity[0], injection.velocity[1], injection.velocity[2]
+    );
+    const scalar particleVelocity = max(mag(injectionVelocity), SMALL);
+    const scalar d = 2*meanRadius;
+
+    // Mass loading: solids over gas mass flow
+    const scalar massLoading =
+        injection.massFlowRate/max(rhoGas_*gasVolumeFlow, VSMALL);
+    // Solids volume fraction of the injected stream, mdot/(rho_p v A)
+    const scalar inletSolidsFraction =
+        injection.massFlowRate/(particleDensity*particleVelocity*inletArea);
+    // Particle response time with the Schiller-Naumann correction at the
+    // injection slip, tau_p = rho_p d^2/(18 mu (1 + 0.15 Re^0.687)), and the
+    // Stokes number tau_p U/D
+    const scalar Re =
+        rhoGas_*d*mag(gasVelocity*vector(1, 0, 0) - injectionVelocity)/muGas_;
+    const scalar responseTime =
+        particleDensity*d*d/(18*muGas_*(1 + 0.15*std::pow(Re, 0.687)));
+    const scalar stokesNumber = responseTime*gasVelocity/pipeDiameter;
+
+    Info<< "demCloud " << cloudName_ << " regime (from the case):" << nl
+        << "    mass loading (solids/gas mass flow) " << massLoading << nl
+        << "    solids volume fraction of the injected stream "
+        << inletSolidsFraction << nl
+        << "    particle response time " << responseTime
+        << " s at the injection slip (Re = " << Re << "), Stokes number"
+        << " tau_p U/D = " << stokesNumber << " (U = " << gasVelocity
+        << " m/s, D = " << pipeDiameter << " m)" << endl;
+}
+
+
+Foam::scalarField Foam::demCloud::particleVolumeFraction()
 {
     // Particle volume into the cell of its centre (the cell the drag uses)
     scalarField alphap(mesh_.nCells(), Zero);
@@ -1057,6 +1143,13 @@ void Foam::demCloud::updateVoidFraction()
             4.0/3.0*constant::mathematical::pi*r[i]*r[i]*r[i];
     }
     alphap /= mesh_.V();
+    return alphap;
+}
+
+
+void Foam::demCloud::updateVoidFraction()
+{
+    scalarField alphap(particleVolumeFraction());
     label nCapped = 0;
     forAll(alphap, celli)
     {

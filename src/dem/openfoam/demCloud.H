@@ -135,6 +135,8 @@ Usage
     injectionStartTime  0.5;          // [s] the gas develops alone before
     maxImpactSpeed      15;           // [m/s] for the contact-time check
     checkInterval       100;          // gas steps between state checks
+    voidFreeSolidsFractionLimit 0.1;  // optional: voidFree warns above this
+                                      // peak local solids fraction
     skin                0.4e-3;       // optional, Verlet skin [m]
 
     contactModel
@@ -227,6 +229,7 @@ namespace pneuBend
 namespace coupling
 {
     class DEMCore;
+    struct InjectionData;
 }
 }
 
@@ -282,6 +285,10 @@ private:
 
         //- Run analysis (optional sub-dictionary 'analysis')
         std::unique_ptr<cloudAnalysis> analysis_;
+
+        //- voidFree: warn (once) above this peak local solids fraction
+        scalar voidFreeSolidsFractionLimit_ = 0.1;
+        bool voidFreeWarned_ = false;
 
         //- The wall patches given to the core, in its face order
         labelList wallPatches_;
@@ -343,6 +350,19 @@ private:
 
 
     // Private Member Functions
+
+        //- Prints the dimensionless numbers that decide the models (mass
+        //  loading, injected solids fraction, Stokes number) at start-up
+        void reportRegime
+        (
+            const scalar particleDensity,
+            const pneuBend::coupling::InjectionData& injection,
+            const label inletPatch,
+            const scalar inletArea
+        ) const;
+
+        //- Particle volume per cell volume, by the cell of the centre
+        scalarField particleVolumeFraction();
 
         //- Creates (or, on a restart, reads) the wall wear fields
         void createWallWear();
