@@ -67,6 +67,9 @@ Usage
 #include "fvOptions.H"
 #include "demCloud.H"
 
+#include <chrono>
+#include <malloc.h>
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 int main(int argc, char *argv[])
@@ -76,6 +79,13 @@ int main(int argc, char *argv[])
         "Transient solver for the incompressible, void-free gas of dilute"
         " pneumatic conveying, two-way coupled to a DEM particle cloud."
     );
+
+    // Keep freed memory in the heap: by default glibc returns every large
+    // block (the gas fields' temporaries) to the kernel at once, and the
+    // page faults of re-mapping them cost about 30 % of a gas step here
+    mallopt(M_MMAP_THRESHOLD, 256*1024*1024);
+    mallopt(M_TRIM_THRESHOLD, 1024*1024*1024);
+    mallopt(M_TOP_PAD, 64*1024*1024);
 
     #include "postProcess.H"
 
@@ -128,6 +138,7 @@ int main(int argc, char *argv[])
         }
         #include "bodyForceFlux.H"
 
+        const auto gasStart = std::chrono::steady_clock::now();
         while (pimple.loop())
         {
             if (voidFraction)
@@ -180,10 +191,19 @@ int main(int argc, char *argv[])
                 << endl;
         }
 
+        const auto outputStart = std::chrono::steady_clock::now();
         runTime.write();
 
         if (demCloudPtr.valid())
         {
+            // The run profile's gas and output times (the cloud times its
+            // own output and its parts of evolve())
+            const auto outputEnd = std::chrono::steady_clock::now();
+            demCloudPtr->addSolverTimes
+            (
+                std::chrono::duration<double>(outputStart - gasStart).count(),
+                std::chrono::duration<double>(outputEnd - outputStart).count()
+            );
             demCloudPtr->write();
         }
 

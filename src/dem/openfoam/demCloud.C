@@ -15,6 +15,7 @@
 #include "OFstream.H"
 #include "IFstream.H"
 #include "OSspecific.H"
+#include "IOmanip.H"
 
 #include <chrono>
 #include <cmath>
@@ -228,6 +229,8 @@ Foam::demCloud::demCloud
     injectionStartTime_(0),
     maxImpactSpeed_(15),
     checkInterval_(100),
+    interpolationInterval_(1),
+    refreshGasVelocity_(true),
     timeOffset_(U.mesh().time().value()),
     cellImpulse_(U.mesh().nCells(), Zero),
     stepParticleImpulse_(Zero),
@@ -237,6 +240,8 @@ Foam::demCloud::demCloud
     stepMaxRe_(0),
     gasSteps_(0),
     walkMoves_(0),
+    injectionWalks_(0),
+    lastNewParticleCell_(-1),
     globalSearches_(0),
     injectionSearches_(0),
     outsideKept_(0),
@@ -245,7 +250,15 @@ Foam::demCloud::demCloud
     totalParticleImpulse_(Zero),
     maxBalanceError_(0),
     stepCouplingNumber_(0),
-    maxCouplingNumber_(0)
+    maxCouplingNumber_(0),
+    locateTime_(0),
+    dragTime_(0),
+    sourceTime_(0),
+    analysisTime_(0),
+    outputTime_(0),
+    solverGasTime_(0),
+    solverOutputTime_(0),
+    runStartClock_(wallClock())
 {
     if (Pstream::parRun())
     {
@@ -285,7 +298,8 @@ void Foam::demCloud::construct(const vector& g)
         ({
             "cloudName", "coupling", "dragSource", "interpolation",
             "timeStep", "injectionStartTime", "maxImpactSpeed",
-            "checkInterval", "skin", "contactModel", "particle", "wall",
+            "checkInterval", "interpolationInterval", "skin",
+            "contactModel", "particle", "wall",
             "voidFreeSolidsFractionLimit",
             "particleParticle", "particleWall", "injection", "outlets",
             "wallPatches", "debugCell", "debugSource", "analysis",
@@ -329,6 +343,16 @@ void Foam::demCloud::construct(const vector& g)
         FatalIOErrorInFunction(dict)
             << "Entry 'checkInterval' in " << dict.name() << " = "
             << checkInterval_ << " must be >= 1" << exit(FatalIOError);
+    }
+    interpolationInterval_ =
+        dict.getOrDefault<label>("interpolationInterval", 1);
+    if (interpolationInterval_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'interpolationInterval' in " << dict.name() << " = "
+            << interpolationInterval_ << " must be >= 1 (DEM sub-steps"
+            << " between cell location and gas velocity interpolation;"
+            << " 1: every sub-step)" << exit(FatalIOError);
     }
 
     // Time offset of a restart (core time = runTime - timeOffset_)
@@ -569,7 +593,9 @@ void Foam::demCloud::construct(const vector& g)
 
     Info<< "demCloud " << cloudName_ << ": coupling "
         << couplingTypeNames[coupling_] << ", interpolation "
-        << interpolationTypeNames[interpolation_] << nl
+        << interpolationTypeNames[interpolation_] << " every "
+        << interpolationInterval_ << " DEM sub-step(s) ('interpolationInterval'"
+        << "), drag law every sub-step" << nl
         << "    walls: " << core_->wallFacetCount() << " facets of patches "
         << UIndirectList<word>(patches.names(), wallPatches) << nl
         << "    outlets: " << outletNames << nl
@@ -703,15 +729,31 @@ Foam::label Foam::demCloud::locate(const point& x, label celli)
 {
     if (celli < 0)
     {
-        ++injectionSearches_;
-        celli = mesh_.findCell(x);
-        if (celli < 0)
+        // A new particle: a walk from the cell of the last new particle (the
+        // injector's neighbourhood), a global search for the first
+        if (lastNewParticleCell_ < 0)
         {
-            ++outsideKept_;
-            celli = mesh_.findNearestCell(x);
+            ++injectionSearches_;
+            celli = mesh_.findCell(x);
+            if (celli < 0)
+            {
+                ++outsideKept_;
+                celli = mesh_.findNearestCell(x);
+            }
+            lastNewParticleCell_ = celli;
+            return celli;
         }
+        ++injectionWalks_;
+        celli = walk(x, lastNewParticleCell_);
+        lastNewParticleCell_ = celli;
         return celli;
     }
+    return walk(x, celli);
+}
+
+
+Foam::label Foam::demCloud::walk(const point& x, label celli)
+{
 
     const cellList& cells = mesh_.cells();
     const vectorField& Cf = mesh_.faceCentres();
@@ -770,16 +812,38 @@ void Foam::demCloud::computeDrag()
     double* f = core.externalForces();
     dragCoefficient_.assign(n, 0.0);
 
+    // The cell of each particle (a walk from its last cell) and the gas
+    // velocity there: every interpolationInterval sub-steps, and at once for
+    // a new particle
+    const double locateStart = wallClock();
+    if (gasVelocityOfId_.size() < cellOfId_.size())
+    {
+        gasVelocityOfId_.resize(cellOfId_.size(), Zero);
+    }
+    refreshed_.assign(n, refreshGasVelocity_);
     for (std::size_t i = 0; i < n; ++i)
     {
         const std::size_t id = std::size_t(ids[i]);
         if (cellOfId_.size() <= id)
         {
             cellOfId_.resize(max(id + 1, 2*cellOfId_.size()), -1);
+            gasVelocityOfId_.resize(cellOfId_.size(), Zero);
         }
-        const point position(x[3*i], x[3*i + 1], x[3*i + 2]);
-        const label celli = locate(position, cellOfId_[id]);
-        cellOfId_[id] = celli;
+        if (refreshGasVelocity_ || cellOfId_[id] < 0)
+        {
+            const point position(x[3*i], x[3*i + 1], x[3*i + 2]);
+            cellOfId_[id] = locate(position, cellOfId_[id]);
+            refreshed_[i] = true;
+        }
+    }
+    const double dragStart = wallClock();
+    locateTime_ += dragStart - locateStart;
+
+    // The drag law at every call, with the particle's current velocity
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const std::size_t id = std::size_t(ids[i]);
+        const label celli = cellOfId_[id];
 
         if (coupling_ == couplingType::none)
         {
@@ -787,12 +851,23 @@ void Foam::demCloud::computeDrag()
             continue;
         }
 
-        const vector Ug =
-        (
-            interpolation_ == interpolationType::cell
-          ? U_[celli]
-          : interpolator_->interpolate(position, celli)
-        );
+        vector& Ug = gasVelocityOfId_[id];
+        if (refreshed_[i])
+        {
+            const point position(x[3*i], x[3*i + 1], x[3*i + 2]);
+            Ug =
+            (
+                interpolation_ == interpolationType::cell
+              ? U_[celli]
+              : interpolator_->interpolate(position, celli)
+            );
+        }
+        if (coupling_ == couplingType::none)
+        {
+            f[3*i] = f[3*i + 1] = f[3*i + 2] = 0;
+            continue;
+        }
+
         const double u[3] = {Ug.x(), Ug.y(), Ug.z()};
         double Re = 0;
         if (coupling_ == couplingType::voidFraction)
@@ -820,6 +895,7 @@ void Foam::demCloud::computeDrag()
             0.25*pneuBend::dem::drag::dragCoefficientTimesRe(Re)
            *constant::mathematical::pi*muGas_*r[i];
     }
+    dragTime_ += wallClock() - dragStart;
 }
 
 
@@ -852,15 +928,22 @@ void Foam::demCloud::evolve()
         interpolator_.reset(new interpolationCellPoint<vector>(U_));
     }
     stepMaxRe_ = 0;
+    sourceTime_ += wallClock() - start;
 
     // Frozen particles: no DEM step; the drag of the fixed particles once
     // per gas step (booked below as f dt_f)
     if (frozen_)
     {
+        refreshGasVelocity_ = true;
         computeDrag();
     }
     for (label k = 0; k < nSub && !frozen_; ++k)
     {
+        // Fresh gas velocities at the first sub-step of the gas step, every
+        // interpolationInterval sub-steps, and at the last (the cells the
+        // impulses go to)
+        refreshGasVelocity_ =
+            k % interpolationInterval_ == 0 || k == nSub - 1;
         try
         {
             core_->step(dtSub);
@@ -873,6 +956,7 @@ void Foam::demCloud::evolve()
         }
     }
     interpolator_.reset();
+    const double sourceStart = wallClock();
 
     // Drag impulse of the step into the particles' cells
     cellImpulse_ = Zero;
@@ -953,7 +1037,9 @@ void Foam::demCloud::evolve()
     }
 
     stepSubSteps_ = nSub;
-    stepWallTime_ = wallClock() - start;
+    const double stepEnd = wallClock();
+    sourceTime_ += stepEnd - sourceStart;
+    stepWallTime_ = stepEnd - start;
     totalWallTime_ += stepWallTime_;
     totalSimulatedTime_ += dtf;
     ++gasSteps_;
@@ -971,6 +1057,7 @@ void Foam::demCloud::evolve()
         << a.injectedMass - a.inDomainMass - a.exitedMass - a.lostMass
         << " kg)" << endl;
 
+    const double analysisStart = wallClock();
     if (analysis_)
     {
         analysis_->update(cellOfId_);
@@ -1016,7 +1103,9 @@ void Foam::demCloud::evolve()
                 voidFreeWarned_ = true;
             }
         }
+        writeProfile();
     }
+    analysisTime_ += wallClock() - analysisStart;
 }
 
 
@@ -1338,8 +1427,67 @@ void Foam::demCloud::write() const
     {
         return;
     }
+    const double start = wallClock();
     writeLagrangian();
     writeState();
+    outputTime_ += wallClock() - start;
+}
+
+
+void Foam::demCloud::addSolverTimes
+(
+    const scalar gasSeconds,
+    const scalar outputSeconds
+)
+{
+    solverGasTime_ += gasSeconds;
+    solverOutputTime_ += outputSeconds;
+}
+
+
+void Foam::demCloud::writeProfile() const
+{
+    const pneuBend::coupling::ProfileData p = core_->profile();
+    const scalar simulated = max(totalSimulatedTime_, VSMALL);
+    const scalar coupling = locateTime_ + dragTime_ + sourceTime_;
+    // The core counts the drag callback (locate + drag) in externalForces
+    const scalar dem = p.neighbourSearch + p.pairContacts + p.wallContacts
+      + p.integration + p.injection;
+    const scalar output = outputTime_ + solverOutputTime_;
+    const scalar run = wallClock() - runStartClock_;
+    const scalar other =
+        run - solverGasTime_ - dem - coupling - analysisTime_ - output;
+
+    auto line = [&](const char* name, const scalar seconds)
+    {
+        std::string padded(name);
+        padded.resize(std::max<std::size_t>(padded.size(), 34), ' ');
+        Info<< "    " << padded.c_str()
+            << setw(10) << seconds << " s " << setw(10)
+            << seconds/simulated << " s/s " << setw(6)
+            << label(std::round(100*seconds/max(run, VSMALL))) << " %"
+            << nl;
+    };
+    Info<< "demCloud " << cloudName_ << " run profile over "
+        << totalSimulatedTime_ << " simulated s (" << gasSteps_
+        << " gas steps, " << label(p.steps) << " DEM steps): wall time,"
+        << " per simulated second, share" << nl;
+    line("gas (PIMPLE loop)", solverGasTime_);
+    line("DEM: neighbour search", p.neighbourSearch);
+    line("DEM: particle-particle contacts", p.pairContacts);
+    line("DEM: particle-wall contacts", p.wallContacts);
+    line("DEM: integration", p.integration);
+    line("DEM: injection", p.injection);
+    line("coupling: cell location", locateTime_);
+    line("coupling: interpolation and drag", dragTime_);
+    line("coupling: source assembly", sourceTime_);
+    line("analysis, wear and checks", analysisTime_);
+    line("output (fields and cloud)", output);
+    line("other", other);
+    line("total", run);
+    Info<< "    DEM throughput " << p.particleSteps/max(dem + coupling, VSMALL)
+        << " particle-steps per second of DEM and coupling time ("
+        << label(p.particleSteps) << " particle-steps)" << endl;
 }
 
 
@@ -1359,12 +1507,14 @@ void Foam::demCloud::writeSummary() const
         << totalWallTime_/max(1e3*totalSimulatedTime_, VSMALL)
         << " s per simulated ms" << nl
         << "    cell tracking: " << walkMoves_ << " walk moves, "
-        << injectionSearches_ << " searches for new particles, "
+        << injectionSearches_ << " searches and " << injectionWalks_
+        << " walks for new particles, "
         << globalSearches_ << " global searches after a failed walk, "
         << outsideKept_ << " positions outside every cell" << nl
         << "    total drag impulse on particles " << totalParticleImpulse_
         << " N s; largest relative momentum-balance error "
         << maxBalanceError_ << nl << endl;
+    writeProfile();
 }
 
 

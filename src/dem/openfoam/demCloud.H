@@ -40,7 +40,13 @@ Description
     sub-step (1e-6 s) and >> the gas step (1e-4 s), so the gas field may be frozen, but a
     particle moves by up to 1 mm per gas step and changes cells within it,
     and its velocity changes in every wall contact (0.1 ms long): the slip,
-    and so the drag, must follow the particle sub-step by sub-step.
+    and so the drag, must follow the particle sub-step by sub-step.  The
+    particle's cell and the gas velocity there are refreshed every
+    interpolationInterval sub-steps (default 1; at the first and last
+    sub-step of each gas step always, and at once for a new particle) and
+    held in between: the drag law still sees the particle's velocity of
+    every sub-step, and the held gas velocity is that of a point at most
+    interpolationInterval*dt*|v| away (0.16 mm for 10 sub-steps at 16 m/s).
     (The velocity-Verlet half kick at the start of a gas step uses the drag
     evaluated at the end of the previous sub-step, as the integrator requires;
     the impulse booked below is exactly the one the particles received.)
@@ -130,6 +136,9 @@ Usage
     particleMotion      moving;       // optional: moving | frozen
     manualInjection     "constant/bed.particles";  // optional particle file
     interpolation       cellPoint;    // cell | cellPoint
+    interpolationInterval 10;         // optional (default 1): sub-steps
+                                      // between cell location and gas
+                                      // velocity interpolation
     timeStep            1e-6;         // DEM sub-step [s]; deltaT/timeStep
                                       // must be an integer (to 1e-6)
     injectionStartTime  0.5;          // [s] the gas develops alone before
@@ -278,6 +287,14 @@ private:
         scalar maxImpactSpeed_;
         label checkInterval_;
 
+        //- DEM sub-steps between cell location and gas velocity
+        //  interpolation at the particles (the drag law itself is evaluated
+        //  every sub-step with the held gas velocity)
+        label interpolationInterval_;
+
+        //- Locate and interpolate in the next drag evaluation
+        bool refreshGasVelocity_;
+
         //- runTime = core time + timeOffset_
         scalar timeOffset_;
 
@@ -302,6 +319,12 @@ private:
         //- Cell of each particle by DEM id (-1: none)
         std::vector<label> cellOfId_;
 
+        //- Gas velocity at each particle at its last interpolation, by id
+        std::vector<vector> gasVelocityOfId_;
+
+        //- Whether each particle was located in the current drag evaluation
+        std::vector<bool> refreshed_;
+
         //- Drag impulse per cell over the last gas step [N s]
         vectorField cellImpulse_;
 
@@ -317,6 +340,8 @@ private:
             scalar stepMaxRe_;
             label gasSteps_;
             label walkMoves_;
+            label injectionWalks_;
+            label lastNewParticleCell_;
             label globalSearches_;
             label injectionSearches_;
             label outsideKept_;
@@ -326,6 +351,25 @@ private:
             scalar maxBalanceError_;
             scalar stepCouplingNumber_;
             scalar maxCouplingNumber_;
+
+        // Wall time by part of the run [s] (the run profile, writeSummary)
+
+            //- Cell location of the particles (the drag callback's walk)
+            scalar locateTime_;
+            //- Gas velocity interpolation and drag law
+            scalar dragTime_;
+            //- Source assembly, coupling number, void fraction, the
+            //  cellPoint interpolator's set-up
+            scalar sourceTime_;
+            //- Run analysis, wear fields and state checks
+            scalar analysisTime_;
+            //- Cloud output at write times
+            mutable scalar outputTime_;
+            //- Reported by the solver: the PIMPLE loop and the field output
+            scalar solverGasTime_;
+            scalar solverOutputTime_;
+            //- Wall time of the whole run so far (from construction)
+            scalar runStartClock_;
 
         //- f/|u - v| of each particle at the last drag evaluation [kg/s]
         std::vector<double> dragCoefficient_;
@@ -378,6 +422,10 @@ private:
 
         //- Cell of point x from the walk starting in celli (see Description)
         label locate(const point& x, label celli);
+
+        //- The cell containing x by a walk from celli across the faces
+        //  that x lies beyond (a global search if it does not settle)
+        label walk(const point& x, label celli);
 
         //- The drag callback of every sub-step
         void computeDrag();
@@ -465,7 +513,15 @@ public:
         //- Writes the cloud and the restart state at write times
         void write() const;
 
-        //- Logs the run summary
+        //- Adds the solver's wall times of a gas step [s]: its PIMPLE loop
+        //  and its field output
+        void addSolverTimes(const scalar gasSeconds, const scalar outputSeconds);
+
+        //- Logs the wall time by part of the run (gas, DEM phases,
+        //  coupling, analysis, output) per simulated second
+        void writeProfile() const;
+
+        //- Logs the run summary (with the profile)
         void writeSummary() const;
 };
 

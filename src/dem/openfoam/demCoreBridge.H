@@ -161,6 +161,15 @@ struct WallWearData
     double impactEnergy, normalWork, tangentialWork;
 };
 
+//- Wall time of the DEM steps by phase [s] (pneuBendDEM/StepProfile.hpp):
+//  externalForces is the force callback (the coupling's drag evaluation)
+struct ProfileData
+{
+    double neighbourSearch, pairContacts, wallContacts, integration;
+    double injection, externalForces;
+    std::uint64_t steps, particleSteps;
+};
+
 //- One contact onset: region, wall or not, approach speed -vn [m/s], point
 struct ContactOnsetData
 {
@@ -255,6 +264,9 @@ public:
         TimeStepData checkTimeStep(double dt, double maxImpactSpeed) const;
 
         std::size_t wallFacetCount() const;
+
+        //- Wall time by phase since the start
+        ProfileData profile() const;
 
 
     // Contact statistics by region (for the run analysis)

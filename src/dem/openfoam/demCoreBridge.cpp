@@ -377,6 +377,17 @@ std::vector<WallWearData> DEMCore::takeWallWear()
 }
 
 
+ProfileData DEMCore::profile() const
+{
+    const dem::StepProfile& p = impl_->system.profile();
+    return ProfileData
+    {
+        p.neighbourSearch, p.pairContacts, p.wallContacts, p.integration,
+        p.injection, p.externalForces, p.steps, p.particleSteps
+    };
+}
+
+
 std::size_t DEMCore::wallFacetCount() const
 {
     return impl_->system.walls().facetCount();

@@ -379,32 +379,60 @@ void DEMSystem::step(double dt)
     requirePositive("timeStep", dt);
     prepare();
     if (!forcesValid_) {
-        removeLeavers();
-        if (needsRebuild_) rebuildNeighbours(false);
-        if (externalForce_) externalForce_(particles_, time_);
+        {
+            ScopedPhaseTimer timer(profile_.neighbourSearch);
+            removeLeavers();
+            if (needsRebuild_) rebuildNeighbours(false);
+        }
+        evaluateExternalForces();
         computeForces(0.0, false);
         forcesValid_ = true;
     }
     const double halfStep = 0.5 * dt;
-    kick(halfStep);
-    const double maxDisplacementSquared = drift(dt);
+    double maxDisplacementSquared = 0.0;
+    {
+        ScopedPhaseTimer timer(profile_.integration);
+        kick(halfStep);
+        maxDisplacementSquared = drift(dt);
+    }
     time_ += dt;
     ++stepCount_;
     const double halfSkin = 0.5 * settings_.skin;
     const bool rebuildDue = needsRebuild_ || maxDisplacementSquared > halfSkin * halfSkin;
-    if (rebuildDue) removeLeavers();
-    injectParticles(dt);
-    ensureWallGrid(maxParticleRadius());
-    if (rebuildDue || needsRebuild_) rebuildNeighbours(false);
-    if (externalForce_) externalForce_(particles_, time_);
+    if (rebuildDue) {
+        ScopedPhaseTimer timer(profile_.neighbourSearch);
+        removeLeavers();
+    }
+    {
+        ScopedPhaseTimer timer(profile_.injection);
+        injectParticles(dt);
+    }
+    {
+        ScopedPhaseTimer timer(profile_.neighbourSearch);
+        ensureWallGrid(maxParticleRadius());
+        if (rebuildDue || needsRebuild_) rebuildNeighbours(false);
+    }
+    evaluateExternalForces();
     computeForces(dt, settings_.recordContactStatistics);
-    kick(halfStep);
+    {
+        ScopedPhaseTimer timer(profile_.integration);
+        kick(halfStep);
+    }
     if (!flaggedLost_.empty()) {
         std::sort(flaggedLost_.begin(), flaggedLost_.end());
         flaggedLost_.erase(std::unique(flaggedLost_.begin(), flaggedLost_.end()), flaggedLost_.end());
         for (std::size_t k = flaggedLost_.size(); k-- > 0;) removeParticle(flaggedLost_[k], -1, "penetrated wall");
         flaggedLost_.clear();
     }
+    ++profile_.steps;
+    profile_.particleSteps += particles_.ownedCount();
+}
+
+void DEMSystem::evaluateExternalForces()
+{
+    if (!externalForce_) return;
+    ScopedPhaseTimer timer(profile_.externalForces);
+    externalForce_(particles_, time_);
 }
 
 void DEMSystem::run(double dt, std::size_t steps)
@@ -424,23 +452,24 @@ void DEMSystem::computeForces(double tangentialIncrementTime, bool record)
     elasticEnergy_ = 0.0;
     maxOverlapRatio_ = 0.0;
     const bool cdt = settings_.contactModel.rolling == RollingModel::constantDirectionalTorque;
+    if (record) ++statistics_.steps;
+    {
+        ScopedPhaseTimer timer(profile_.pairContacts);
+        if (record) {
+            if (cdt) pairForces<RollingModel::constantDirectionalTorque, true>(tangentialIncrementTime);
+            else pairForces<RollingModel::none, true>(tangentialIncrementTime);
+        } else {
+            if (cdt) pairForces<RollingModel::constantDirectionalTorque, false>(tangentialIncrementTime);
+            else pairForces<RollingModel::none, false>(tangentialIncrementTime);
+        }
+    }
+    ScopedPhaseTimer timer(profile_.wallContacts);
     if (record) {
-        ++statistics_.steps;
-        if (cdt) {
-            pairForces<RollingModel::constantDirectionalTorque, true>(tangentialIncrementTime);
-            wallForces<RollingModel::constantDirectionalTorque, true>(tangentialIncrementTime);
-        } else {
-            pairForces<RollingModel::none, true>(tangentialIncrementTime);
-            wallForces<RollingModel::none, true>(tangentialIncrementTime);
-        }
+        if (cdt) wallForces<RollingModel::constantDirectionalTorque, true>(tangentialIncrementTime);
+        else wallForces<RollingModel::none, true>(tangentialIncrementTime);
     } else {
-        if (cdt) {
-            pairForces<RollingModel::constantDirectionalTorque, false>(tangentialIncrementTime);
-            wallForces<RollingModel::constantDirectionalTorque, false>(tangentialIncrementTime);
-        } else {
-            pairForces<RollingModel::none, false>(tangentialIncrementTime);
-            wallForces<RollingModel::none, false>(tangentialIncrementTime);
-        }
+        if (cdt) wallForces<RollingModel::constantDirectionalTorque, false>(tangentialIncrementTime);
+        else wallForces<RollingModel::none, false>(tangentialIncrementTime);
     }
 }
 

@@ -42,6 +42,7 @@
 #include "pneuBendDEM/NeighbourList.hpp"
 #include "pneuBendDEM/Outlet.hpp"
 #include "pneuBendDEM/ParticleStore.hpp"
+#include "pneuBendDEM/StepProfile.hpp"
 #include "pneuBendDEM/TimeStepCheck.hpp"
 #include "pneuBendDEM/WallMesh.hpp"
 #include "pneuBendDEM/WallWear.hpp"
@@ -167,6 +168,9 @@ public:
     double potentialEnergy() const;  ///< -sum m g . x [J]
     double elasticEnergy() const { return elasticEnergy_; }  ///< Hertz energy, last evaluation [J]
     double maxOverlapRatio() const { return maxOverlapRatio_; }  ///< last evaluation
+    /// Wall time of the steps by phase since the last resetProfile().
+    const StepProfile& profile() const { return profile_; }
+    void resetProfile() { profile_.reset(); }
 
     /// Time-step check for the smallest particle present or injectable.
     TimeStepReport checkTimeStep(double dt, double maxImpactSpeed) const;
@@ -191,6 +195,7 @@ private:
     void injectParticles(double dt);
     ParticleId addParticleInternal(const ParticleInit& init, bool duringStep);
     void computeForces(double tangentialIncrementTime, bool record);
+    void evaluateExternalForces();
     template <RollingModel rolling, bool record>
     void pairForces(double tangentialIncrementTime);
     template <RollingModel rolling, bool record>
@@ -233,6 +238,7 @@ private:
     std::vector<WallFaceWear> wallWear_;
     std::vector<ParticleInit> createdBuffer_;
     std::vector<std::size_t> nearInjectorBuffer_;
+    StepProfile profile_;
     double elasticEnergy_ = 0.0;
     double maxOverlapRatio_ = 0.0;
     double cosWallMergeAngle_ = 0.0;
