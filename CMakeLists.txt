@@ -24,6 +24,7 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_subdirectory(src/dem/core)
+add_subdirectory(benchmarks/stabilityMap)
 
 option(PNEUBEND_TESTS "Build the test suite" ON)
 if(PNEUBEND_TESTS)
