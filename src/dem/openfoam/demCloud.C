@@ -236,6 +236,7 @@ Foam::demCloud::demCloud
     stepParticleImpulse_(Zero),
     stepSubSteps_(0),
     stepExited_(0),
+    stepFreeFlight_(0),
     stepWallTime_(0),
     stepMaxRe_(0),
     gasSteps_(0),
@@ -298,7 +299,8 @@ void Foam::demCloud::construct(const vector& g)
         ({
             "cloudName", "coupling", "dragSource", "interpolation",
             "timeStep", "injectionStartTime", "maxImpactSpeed",
-            "checkInterval", "interpolationInterval", "skin",
+            "checkInterval", "interpolationInterval", "multiRate",
+            "multiRateCoeffs", "skin",
             "contactModel", "particle", "wall",
             "voidFreeSolidsFractionLimit",
             "particleParticle", "particleWall", "injection", "outlets",
@@ -391,6 +393,36 @@ void Foam::demCloud::construct(const vector& g)
             !cm.found("particleParticle")
          || readChoice(cm, "particleParticle", wordList({"on", "off"}))
          == "on";
+    }
+    // Multi-rate stepping: free flight over the gas step
+    settings.multiRate =
+        dict.found("multiRate")
+     && readChoice(dict, "multiRate", wordList({"on", "off"})) == "on";
+    settings.multiRateMaxReach = 2e-3;
+    settings.multiRateAccelerationSafety = 2;
+    settings.multiRateMargin = 1e-4;
+    if (dict.found("multiRateCoeffs"))
+    {
+        const dictionary& mr = dict.subDict("multiRateCoeffs");
+        checkKeywords
+        (
+            mr, wordList({"maxReach", "accelerationSafety", "margin"})
+        );
+        if (mr.found("maxReach"))
+        {
+            settings.multiRateMaxReach =
+                readScalarInRange(mr, "maxReach", 0, 0.1);
+        }
+        if (mr.found("accelerationSafety"))
+        {
+            settings.multiRateAccelerationSafety =
+                readScalarInRange(mr, "accelerationSafety", 1, 1000, true);
+        }
+        if (mr.found("margin"))
+        {
+            settings.multiRateMargin =
+                readScalarInRange(mr, "margin", 0, 0.1, true);
+        }
     }
     {
         const dictionary& pd = dict.subDict("particle");
@@ -821,8 +853,16 @@ void Foam::demCloud::computeDrag()
         gasVelocityOfId_.resize(cellOfId_.size(), Zero);
     }
     refreshed_.assign(n, refreshGasVelocity_);
+    // (multi-rate stepping: particles flying free need no drag until the last
+    // sub-step of the gas step)
+    const std::uint8_t* skip = core.externalForceSkips();
     for (std::size_t i = 0; i < n; ++i)
     {
+        if (skip && skip[i])
+        {
+            refreshed_[i] = false;
+            continue;
+        }
         const std::size_t id = std::size_t(ids[i]);
         if (cellOfId_.size() <= id)
         {
@@ -842,6 +882,10 @@ void Foam::demCloud::computeDrag()
     // The drag law at every call, with the particle's current velocity
     for (std::size_t i = 0; i < n; ++i)
     {
+        if (skip && skip[i])
+        {
+            continue;
+        }
         const std::size_t id = std::size_t(ids[i]);
         const label celli = cellOfId_[id];
 
@@ -884,16 +928,13 @@ void Foam::demCloud::computeDrag()
                 pneuBend::dem::drag::diFeliceCoefficient(Re, r[i], muGas_, a);
             continue;
         }
+        // (and the drag coefficient f/|u - v| = 1/4 (C_D Re) pi mu R [kg/s])
         pneuBend::dem::drag::dragForce
         (
-            u, v + 3*i, r[i], rhoGas_, muGas_, f + 3*i, &Re
+            u, v + 3*i, r[i], rhoGas_, muGas_, f + 3*i, &Re,
+            &dragCoefficient_[i]
         );
         stepMaxRe_ = max(stepMaxRe_, Re);
-
-        // Drag coefficient f/|u - v| = 1/4 (C_D Re) pi mu R [kg/s]
-        dragCoefficient_[i] =
-            0.25*pneuBend::dem::drag::dragCoefficientTimesRe(Re)
-           *constant::mathematical::pi*muGas_*r[i];
     }
     dragTime_ += wallClock() - dragStart;
 }
@@ -937,6 +978,20 @@ void Foam::demCloud::evolve()
         refreshGasVelocity_ = true;
         computeDrag();
     }
+    if (!frozen_)
+    {
+        try
+        {
+            core_->beginOuterStep(dtSub, nSub);
+        }
+        catch (const std::exception& e)
+        {
+            FatalErrorInFunction
+                << "DEM step failed at t = " << core_->time() + timeOffset_
+                << " s: " << e.what() << exit(FatalError);
+        }
+        stepFreeFlight_ = core_->freeFlightCount();
+    }
     for (label k = 0; k < nSub && !frozen_; ++k)
     {
         // Fresh gas velocities at the first sub-step of the gas step, every
@@ -954,6 +1009,10 @@ void Foam::demCloud::evolve()
                 << "DEM step failed at t = " << core_->time() + timeOffset_
                 << " s: " << e.what() << exit(FatalError);
         }
+    }
+    if (!frozen_)
+    {
+        core_->endOuterStep();
     }
     interpolator_.reset();
     const double sourceStart = wallClock();
@@ -1048,7 +1107,9 @@ void Foam::demCloud::evolve()
     Info<< "demCloud " << cloudName_ << ": " << a.inDomainCount
         << " in domain, " << a.injectedCount << " injected, "
         << a.exitedCount << " exited, " << a.lostCount << " lost; "
-        << nSub << " DEM sub-steps, " << stepWallTime_/(1e3*dtf)
+        << nSub << " DEM sub-steps"
+        << (stepFreeFlight_ ? " (" + std::to_string(stepFreeFlight_) + " particles in free flight)" : std::string())
+        << ", " << stepWallTime_/(1e3*dtf)
         << " s wall time per simulated ms; max Re " << stepMaxRe_
         << ", coupling number " << stepCouplingNumber_ << nl
         << "demCloud mass: injected " << a.injectedMass << " kg = in domain "
@@ -1452,7 +1513,7 @@ void Foam::demCloud::writeProfile() const
     const scalar coupling = locateTime_ + dragTime_ + sourceTime_;
     // The core counts the drag callback (locate + drag) in externalForces
     const scalar dem = p.neighbourSearch + p.pairContacts + p.wallContacts
-      + p.integration + p.injection;
+      + p.integration + p.injection + p.freeFlight;
     const scalar output = outputTime_ + solverOutputTime_;
     const scalar run = wallClock() - runStartClock_;
     const scalar other =
@@ -1470,7 +1531,7 @@ void Foam::demCloud::writeProfile() const
     };
     Info<< "demCloud " << cloudName_ << " run profile over "
         << totalSimulatedTime_ << " simulated s (" << gasSteps_
-        << " gas steps, " << label(p.steps) << " DEM steps): wall time,"
+        << " gas steps, " << scalar(p.steps) << " DEM steps): wall time,"
         << " per simulated second, share" << nl;
     line("gas (PIMPLE loop)", solverGasTime_);
     line("DEM: neighbour search", p.neighbourSearch);
@@ -1478,6 +1539,7 @@ void Foam::demCloud::writeProfile() const
     line("DEM: particle-wall contacts", p.wallContacts);
     line("DEM: integration", p.integration);
     line("DEM: injection", p.injection);
+    line("DEM: free flight (multiRate)", p.freeFlight);
     line("coupling: cell location", locateTime_);
     line("coupling: interpolation and drag", dragTime_);
     line("coupling: source assembly", sourceTime_);
@@ -1487,7 +1549,8 @@ void Foam::demCloud::writeProfile() const
     line("total", run);
     Info<< "    DEM throughput " << p.particleSteps/max(dem + coupling, VSMALL)
         << " particle-steps per second of DEM and coupling time ("
-        << label(p.particleSteps) << " particle-steps)" << endl;
+        << scalar(p.particleSteps) << " particle-steps at the DEM sub-step, "
+        << scalar(p.freeParticleSteps) << " of them in free flight)" << endl;
 }
 
 

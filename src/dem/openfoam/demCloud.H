@@ -336,6 +336,7 @@ private:
             vector stepParticleImpulse_;
             label stepSubSteps_;
             label stepExited_;
+            label stepFreeFlight_;
             scalar stepWallTime_;
             scalar stepMaxRe_;
             label gasSteps_;

@@ -81,6 +81,10 @@ struct CoreSettings
     std::string normalTangentialModel;
     std::string rollingModel;
     bool particleParticleContacts;
+    bool multiRate;                 // free flight over the gas step
+    double multiRateMaxReach;       // [m]
+    double multiRateAccelerationSafety;
+    double multiRateMargin;         // [m]
     double particleDensity;
     ElasticData particleElastic;
     ElasticData wallElastic;
@@ -166,8 +170,8 @@ struct WallWearData
 struct ProfileData
 {
     double neighbourSearch, pairContacts, wallContacts, integration;
-    double injection, externalForces;
-    std::uint64_t steps, particleSteps;
+    double injection, externalForces, freeFlight;
+    std::uint64_t steps, particleSteps, freeParticleSteps;
 };
 
 //- One contact onset: region, wall or not, approach speed -vn [m/s], point
@@ -231,6 +235,18 @@ public:
     // Running
 
         void step(double dt);
+
+        //- Multi-rate stepping (pneuBendDEM/FreeFlight.hpp): begin an
+        //  outer step of subSteps steps of dt, take them with step(), end it
+        void beginOuterStep(double dt, std::size_t subSteps);
+        void endOuterStep();
+
+        //- During an outer step: 1 for particles (by index) whose external
+        //  force is not needed at this sub-step; nullptr if all need it
+        const std::uint8_t* externalForceSkips() const;
+
+        //- Particles flying free in the current or last outer step
+        std::size_t freeFlightCount() const;
 
         double time() const;
 

@@ -100,6 +100,10 @@ DEMCore::DEMCore(const CoreSettings& s)
         settings.contactModel.normalTangential = dem::normalTangentialModelByName(s.normalTangentialModel);
         settings.contactModel.rolling = dem::rollingModelByName(s.rollingModel);
         settings.contactModel.particleParticleContacts = s.particleParticleContacts;
+        settings.multiRate.enabled = s.multiRate;
+        settings.multiRate.maxReach = s.multiRateMaxReach;
+        settings.multiRate.accelerationSafety = s.multiRateAccelerationSafety;
+        settings.multiRate.margin = s.multiRateMargin;
         settings.validate();
         impl_.reset(new Impl(settings));
 
@@ -222,6 +226,31 @@ void DEMCore::step(double dt)
 {
     impl_->finalise();
     guarded([&]() { impl_->system.step(dt); return 0; });
+}
+
+
+void DEMCore::beginOuterStep(double dt, std::size_t subSteps)
+{
+    impl_->finalise();
+    guarded([&]() { impl_->system.beginOuterStep(dt, subSteps); return 0; });
+}
+
+
+void DEMCore::endOuterStep()
+{
+    guarded([&]() { impl_->system.endOuterStep(); return 0; });
+}
+
+
+const std::uint8_t* DEMCore::externalForceSkips() const
+{
+    return impl_->system.externalForceSkips();
+}
+
+
+std::size_t DEMCore::freeFlightCount() const
+{
+    return impl_->system.freeFlightCount();
 }
 
 
@@ -383,7 +412,8 @@ ProfileData DEMCore::profile() const
     return ProfileData
     {
         p.neighbourSearch, p.pairContacts, p.wallContacts, p.integration,
-        p.injection, p.externalForces, p.steps, p.particleSteps
+        p.injection, p.externalForces, p.freeFlight, p.steps, p.particleSteps,
+        p.freeParticleSteps
     };
 }
 

@@ -7,7 +7,9 @@
 // particle count.
 //
 // Options: --flux-factor F (1), --prefill (start with the steady count in the pipe),
-//          --warmup T [s] (0.3), --measure T [s] (0.1), --no-drag
+//          --warmup T [s] (0.3), --measure T [s] (0.1), --no-drag,
+//          --multi-rate N (multi-rate stepping over outer steps of N sub-steps, e.g. 100
+//          for the gas step 1e-4 s; throughput is then counted at the 1e-6 s sub-step)
 
 #include "pneuBendDEM/DEMSystem.hpp"
 #include "pneuBendDEM/PipeSurface.hpp"
@@ -111,12 +113,14 @@ int main(int argc, char** argv)
     const double measure = argument(argc, argv, "--measure", 0.1);
     const bool prefill = flag(argc, argv, "--prefill");
     const bool drag = !flag(argc, argv, "--no-drag");
+    const std::size_t outerSubSteps = static_cast<std::size_t>(argument(argc, argv, "--multi-rate", 0.0));
     const double dt = 1e-6;
 
     DEMSettings settings;
     settings.gravity = Vec3(0, -9.81, 0);
     settings.skin = argument(argc, argv, "--skin", 0.4e-3);
     settings.reserveParticles = 20000;
+    settings.multiRate.enabled = outerSubSteps > 1;
     DEMSystem dem(settings);
     dem.materials().addParticleMaterial(baseCase::particleMaterial());
     dem.materials().addWallMaterial("steel", baseCase::steelWall());
@@ -137,10 +141,12 @@ int main(int argc, char** argv)
     dem.addInjector(injector, InjectionRegion::disc(Vec3::Zero(), Vec3::UnitX(), pipeRadius), sizes);
     double dragSeconds = 0.0;
     if (drag) {
-        dem.setExternalForceCallback([&dragSeconds](ParticleStore& p, double) {
+        dem.setExternalForceCallback([&dragSeconds, &dem](ParticleStore& p, double) {
             const auto start = std::chrono::steady_clock::now();
             const std::size_t n = p.ownedCount();
+            const std::uint8_t* skip = dem.externalForceSkips();  // free flight: not needed now
             for (std::size_t i = 0; i < n; ++i) {
+                if (skip && skip[i]) continue;
                 p.externalForce[i] = dragForce(gasVelocity(p.position[i]), p.velocity[i], p.radius[i]);
             }
             dragSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -192,7 +198,17 @@ int main(int argc, char** argv)
         double particleSteps = 0.0;
         dragSeconds = 0.0;
         const auto start = std::chrono::steady_clock::now();
-        for (std::size_t k = 0; k < steps; ++k) {
+        const std::size_t stride = outerSubSteps > 1 ? outerSubSteps : 1;
+        for (std::size_t k = 0; k < steps; k += stride) {
+            if (stride > 1) {
+                dem.beginOuterStep(dt, stride);
+                for (std::size_t j = 0; j < stride; ++j) {
+                    dem.step(dt);
+                    particleSteps += static_cast<double>(dem.particles().ownedCount());
+                }
+                dem.endOuterStep();
+                continue;
+            }
             dem.step(dt);
             particleSteps += static_cast<double>(dem.particles().ownedCount());
             if (!report && k % 50000 == 0) {
@@ -206,10 +222,21 @@ int main(int argc, char** argv)
                         "%.1f s wall per simulated second (drag callback %.0f %% of the time)\n",
                         duration, meanCount, particleSteps / seconds, seconds / duration,
                         100.0 * dragSeconds / seconds);
+            const StepProfile& profile = dem.profile();
+            const double total = profile.total();
+            std::printf("profile: neighbour search %.0f %%, particle-particle %.0f %%, particle-wall %.0f %%, "
+                        "integration %.0f %%, injection %.0f %%, external force (drag) %.0f %%, "
+                        "free flight %.0f %%; %.0f %% of the particle-steps in free flight\n",
+                        100 * profile.neighbourSearch / total, 100 * profile.pairContacts / total,
+                        100 * profile.wallContacts / total, 100 * profile.integration / total,
+                        100 * profile.injection / total, 100 * profile.externalForces / total,
+                        100 * profile.freeFlight / total,
+                        100.0 * double(profile.freeParticleSteps) / double(std::max<std::uint64_t>(profile.particleSteps, 1)));
         }
     };
     runPhase(warmup, false);
     dem.resetContactStatistics();
+    dem.resetProfile();
     runPhase(measure, true);
     const MassAccount account = dem.massAccount();
     const RegionContactTotals& totals = dem.contactStatistics().regions[0];

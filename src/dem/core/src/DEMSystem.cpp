@@ -21,6 +21,7 @@ void DEMSettings::validate() const
     requireInRange("spatialSortInterval", spatialSortInterval, 0.0, 1e9, true, true);
     requirePositive("overlapRatioLimit", overlapRatioLimit);
     requirePositive("speedLimit", speedLimit);
+    multiRate.validate();
 }
 
 std::string StateDiagnosis::summary() const
@@ -116,9 +117,12 @@ std::vector<ParticleId> DEMSystem::addParticles(const std::vector<ParticleInit>&
 
 void DEMSystem::setExternalForceFunctor(ExternalForceFunctor functor)
 {
-    externalForce_ = [f = std::move(functor)](ParticleStore& particles, double time) {
+    externalForce_ = [this, f = std::move(functor)](ParticleStore& particles, double time) {
         const std::size_t n = particles.ownedCount();
-        for (std::size_t i = 0; i < n; ++i) particles.externalForce[i] = f(particles, i, time);
+        const std::uint8_t* skip = externalForceSkips();
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!(skip && skip[i])) particles.externalForce[i] = f(particles, i, time);
+        }
     };
 }
 
@@ -152,6 +156,12 @@ void DEMSystem::ensureWallGrid(double maxRadius)
     if (wallGridReach_ > 0.0 && reach <= wallGridReach_ && walls_.hasSearchGrid()) return;
     walls_.buildSearchGrid(reach);
     wallGridReach_ = reach;
+    if (settings_.multiRate.enabled) {
+        // Multi-rate stepping asks for wall distances up to r + maxReach: a copy of the
+        // walls with a coarser grid of that reach (the contact grid stays fine)
+        freeFlightWalls_ = walls_;
+        freeFlightWalls_.buildSearchGrid(reach + settings_.multiRate.maxReach);
+    }
     wallBoxLower_ = walls_.lowerCorner() - Vec3::Constant(reach);
     wallBoxUpper_ = walls_.upperCorner() + Vec3::Constant(reach);
     facetWallMaterial_.resize(walls_.facetCount());
@@ -254,6 +264,7 @@ void DEMSystem::kick(double halfStep)
     const std::size_t n = particles_.ownedCount();
     const Vec3 gravityKick = halfStep * settings_.gravity;
     for (std::size_t i = 0; i < n; ++i) {
+        if (isFree(i)) continue;
         const Vec3& external = particles_.externalForce[i];
         particles_.velocity[i] +=
             (halfStep * particles_.inverseMass[i]) * (particles_.contactForce[i] + external) + gravityKick;
@@ -280,6 +291,7 @@ double DEMSystem::drift(double dt)
     const std::size_t n = particles_.ownedCount();
     double maxDisplacementSquared = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
+        if (isFree(i)) continue;
         particles_.position[i] += dt * particles_.velocity[i];
         maxDisplacementSquared =
             std::max(maxDisplacementSquared, (particles_.position[i] - particles_.referencePosition[i]).squaredNorm());
@@ -378,16 +390,7 @@ void DEMSystem::step(double dt)
 {
     requirePositive("timeStep", dt);
     prepare();
-    if (!forcesValid_) {
-        {
-            ScopedPhaseTimer timer(profile_.neighbourSearch);
-            removeLeavers();
-            if (needsRebuild_) rebuildNeighbours(false);
-        }
-        evaluateExternalForces();
-        computeForces(0.0, false);
-        forcesValid_ = true;
-    }
+    ensureForces();
     const double halfStep = 0.5 * dt;
     double maxDisplacementSquared = 0.0;
     {
@@ -426,6 +429,108 @@ void DEMSystem::step(double dt)
     }
     ++profile_.steps;
     profile_.particleSteps += particles_.ownedCount();
+    if (multiRateActive_) ++outerSubStep_;
+}
+
+void DEMSystem::ensureForces()
+{
+    if (forcesValid_) return;
+    {
+        ScopedPhaseTimer timer(profile_.neighbourSearch);
+        removeLeavers();
+        if (needsRebuild_) rebuildNeighbours(false);
+    }
+    evaluateExternalForces();
+    computeForces(0.0, false);
+    forcesValid_ = true;
+}
+
+void DEMSystem::beginOuterStep(double dt, std::size_t subSteps)
+{
+    requirePositive("timeStep", dt);
+    multiRateActive_ = false;
+    freeFlightCount_ = 0;
+    if (!settings_.multiRate.enabled || subSteps < 2) return;
+    prepare();
+    ensureForces();
+    ScopedPhaseTimer timer(profile_.freeFlight);
+    const std::size_t n = particles_.ownedCount();
+    const double outerStep = dt * static_cast<double>(subSteps);
+
+    // Particles in contact now: pairs in contact and active wall slots
+    inContactBuffer_.assign(n, 0);
+    for (const ParticlePair& pair : neighbours_.pairs()) {
+        if (!pair.inContact) continue;
+        if (pair.first < n) inContactBuffer_[pair.first] = 1;
+        if (pair.second < n) inContactBuffer_[pair.second] = 1;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const WallContactSlot* slots = particles_.wallSlots(i);
+        for (int k = 0; k < maxWallContactsPerParticle; ++k) {
+            if (slots[k].active) inContactBuffer_[i] = 1;
+        }
+    }
+    injectionZones_.clear();
+    for (const auto& injector : injectors_) {
+        InjectionZone zone;
+        zone.centre = injector->region().centre();
+        zone.normal = injector->region().normal();
+        zone.outerRadius = injector->region().outerRadius();
+        zone.maxRadius = injector->sizes().maxRadius();
+        zone.speed = injector->settings().velocity.norm();
+        injectionZones_.push_back(zone);
+    }
+    freeFlightCount_ = freeFlightClassifier_.classify(particles_, inContactBuffer_, freeFlightWalls_, injectionZones_,
+                                                      settings_.gravity, outerStep, settings_.multiRate);
+    if (freeFlightCount_ == 0) return;
+
+    // The free particles' opening half kick and drift over the whole outer step
+    // (velocity Verlet with step T: drag relaxes over ~1 s, so its O(T^3) error is tiny)
+    const double halfStep = 0.5 * outerStep;
+    const double halfSkin = 0.5 * settings_.skin;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!particles_.freeFlight[i]) continue;
+        const Vec3& external = particles_.externalForce[i];
+        particles_.velocity[i] += (halfStep * particles_.inverseMass[i]) * external + halfStep * settings_.gravity;
+        particles_.externalImpulse[i] += halfStep * external;
+        particles_.position[i] += outerStep * particles_.velocity[i];
+        if ((particles_.position[i] - particles_.referencePosition[i]).squaredNorm() > halfSkin * halfSkin) {
+            needsRebuild_ = true;
+        }
+    }
+    multiRateActive_ = true;
+    outerSubStep_ = 0;
+    outerSubSteps_ = subSteps;
+    outerStep_ = outerStep;
+}
+
+void DEMSystem::endOuterStep()
+{
+    if (!multiRateActive_) return;
+    ScopedPhaseTimer timer(profile_.freeFlight);
+    if (outerSubStep_ != outerSubSteps_) {
+        throw std::logic_error("DEMSystem::endOuterStep: " + std::to_string(outerSubStep_) + " of " +
+                               std::to_string(outerSubSteps_) + " sub-steps were taken");
+    }
+    // Closing half kick with the external force of the last sub-step (at the end position)
+    const double halfStep = 0.5 * outerStep_;
+    const std::size_t n = particles_.ownedCount();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!particles_.freeFlight[i]) continue;
+        const Vec3& external = particles_.externalForce[i];
+        particles_.velocity[i] += (halfStep * particles_.inverseMass[i]) * external + halfStep * settings_.gravity;
+        particles_.externalImpulse[i] += halfStep * external;
+        particles_.freeFlight[i] = 0;
+    }
+    profile_.freeParticleSteps += freeFlightCount_ * outerSubSteps_;
+    multiRateActive_ = false;
+}
+
+void DEMSystem::advance(double dt, std::size_t subSteps)
+{
+    beginOuterStep(dt, subSteps);
+    for (std::size_t k = 0; k < subSteps; ++k) step(dt);
+    endOuterStep();
 }
 
 void DEMSystem::evaluateExternalForces()
@@ -491,6 +596,7 @@ void DEMSystem::pairForces(double tangentialIncrementTime)
     for (ParticlePair& pair : neighbours_.pairs()) {
         const std::size_t i = pair.first;
         const std::size_t j = pair.second;
+        if (isFree(i) || isFree(j)) continue;  // cannot touch within the outer step
         const Vec3 separation = x[i] - x[j];
         const double distanceSquared = separation.squaredNorm();
         const double radiusSum = r[i] + r[j];
@@ -600,6 +706,7 @@ void DEMSystem::wallForces(double tangentialIncrementTime)
     WallCandidate candidates[maxWallCandidatesPerParticle];
     WallCluster clusters[maxWallContactsPerParticle];
     for (std::size_t i = 0; i < n; ++i) {
+        if (isFree(i)) continue;  // clear of every wall over the outer step
         WallContactSlot* slots = particles_.wallSlots(i);
         const std::uint32_t begin = wallCandidateStart_[i];
         const std::uint32_t end = wallCandidateStart_[i + 1];

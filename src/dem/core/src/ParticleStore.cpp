@@ -16,6 +16,7 @@ void ParticleStore::reserve(std::size_t n)
     contactForce.reserve(n);
     contactTorque.reserve(n);
     rollingTorqueMagnitude.reserve(n);
+    freeFlight.reserve(n);
     externalForce.reserve(n);
     externalImpulse.reserve(n);
     referencePosition.reserve(n);
@@ -46,6 +47,7 @@ std::size_t ParticleStore::append(ParticleId particleId, const ParticleInit& ini
     contactForce.push_back(Vec3::Zero());
     contactTorque.push_back(Vec3::Zero());
     rollingTorqueMagnitude.push_back(0.0);
+    freeFlight.push_back(0);
     externalForce.push_back(Vec3::Zero());
     externalImpulse.push_back(Vec3::Zero());
     referencePosition.push_back(init.position);
@@ -95,6 +97,7 @@ void ParticleStore::moveParticle(std::size_t from, std::size_t to)
     contactForce[to] = contactForce[from];
     contactTorque[to] = contactTorque[from];
     rollingTorqueMagnitude[to] = rollingTorqueMagnitude[from];
+    freeFlight[to] = freeFlight[from];
     externalForce[to] = externalForce[from];
     externalImpulse[to] = externalImpulse[from];
     referencePosition[to] = referencePosition[from];
@@ -119,6 +122,7 @@ void ParticleStore::popBack()
     contactForce.pop_back();
     contactTorque.pop_back();
     rollingTorqueMagnitude.pop_back();
+    freeFlight.pop_back();
     externalForce.pop_back();
     externalImpulse.pop_back();
     referencePosition.pop_back();
@@ -173,6 +177,7 @@ void ParticleStore::permuteOwned(const std::vector<std::size_t>& order)
     permute(contactForce, 1);
     permute(contactTorque, 1);
     permute(rollingTorqueMagnitude, 1);
+    permute(freeFlight, 1);
     permute(externalForce, 1);
     permute(externalImpulse, 1);
     permute(referencePosition, 1);

@@ -37,6 +37,7 @@
 
 #include "pneuBendDEM/ContactModel.hpp"
 #include "pneuBendDEM/ContactStatistics.hpp"
+#include "pneuBendDEM/FreeFlight.hpp"
 #include "pneuBendDEM/Injector.hpp"
 #include "pneuBendDEM/MaterialPairTable.hpp"
 #include "pneuBendDEM/NeighbourList.hpp"
@@ -65,6 +66,7 @@ struct DEMSettings {
     std::size_t reserveParticles = 4096;
     double overlapRatioLimit = 0.5;        ///< checkState: overlap / radius above this is unstable
     double speedLimit = 200.0;             ///< checkState: speeds above this [m/s] are unstable
+    MultiRateSettings multiRate;           ///< free flight over outer steps (FreeFlight.hpp)
 
     void validate() const;
 };
@@ -145,6 +147,28 @@ public:
     /// n steps of dt.
     void run(double dt, std::size_t steps);
 
+    // ---- multi-rate stepping (settings().multiRate.enabled; FreeFlight.hpp) ----
+    /// Begins an outer step of `subSteps` sub-steps of dt: classifies the particles and
+    /// starts the free ones' single velocity-Verlet step of length subSteps*dt (half kick
+    /// with the current external force and gravity, drift). Then call step(dt) subSteps
+    /// times (the free particles take no part; their external force is evaluated only in
+    /// the last sub-step, at their end positions) and endOuterStep(). Without multi-rate
+    /// stepping, or for subSteps < 2, nothing is free.
+    void beginOuterStep(double dt, std::size_t subSteps);
+    /// Ends the outer step: the free particles' closing half kick with the external force
+    /// of the last sub-step.
+    void endOuterStep();
+    /// beginOuterStep, subSteps x step(dt), endOuterStep.
+    void advance(double dt, std::size_t subSteps);
+    /// During an outer step's inner sub-steps: flags (per particle index) of the particles
+    /// whose external force is NOT needed now; nullptr when every particle needs it.
+    const std::uint8_t* externalForceSkips() const
+    {
+        return multiRateActive_ && outerSubStep_ + 1 < outerSubSteps_ ? particles_.freeFlight.data() : nullptr;
+    }
+    /// Particles flying free in the current (or last) outer step.
+    std::size_t freeFlightCount() const { return freeFlightCount_; }
+
     // ---- state and diagnostics ----
     ParticleStore& particles() { return particles_; }
     const ParticleStore& particles() const { return particles_; }
@@ -196,6 +220,8 @@ private:
     ParticleId addParticleInternal(const ParticleInit& init, bool duringStep);
     void computeForces(double tangentialIncrementTime, bool record);
     void evaluateExternalForces();
+    void ensureForces();
+    bool isFree(std::size_t index) const { return multiRateActive_ && particles_.freeFlight[index]; }
     template <RollingModel rolling, bool record>
     void pairForces(double tangentialIncrementTime);
     template <RollingModel rolling, bool record>
@@ -239,6 +265,15 @@ private:
     std::vector<ParticleInit> createdBuffer_;
     std::vector<std::size_t> nearInjectorBuffer_;
     StepProfile profile_;
+    FreeFlightClassifier freeFlightClassifier_;
+    WallMesh freeFlightWalls_;  // the walls with a search grid of reach r_max + skin + maxReach
+    std::vector<std::uint8_t> inContactBuffer_;
+    std::vector<InjectionZone> injectionZones_;
+    bool multiRateActive_ = false;
+    std::size_t outerSubStep_ = 0;
+    std::size_t outerSubSteps_ = 0;
+    double outerStep_ = 0.0;
+    std::size_t freeFlightCount_ = 0;
     double elasticEnergy_ = 0.0;
     double maxOverlapRatio_ = 0.0;
     double cosWallMergeAngle_ = 0.0;

@@ -44,9 +44,11 @@ inline double dragCoefficientTimesRe(double Re)
 
 /// Drag force [N] on a sphere of `radius` with velocity v in gas velocity u.
 /// Written as f = 1/8 (C_D Re) pi mu_g D (u - v), which equals the form above and stays
-/// finite (zero) at zero slip. Returns Re through `reynolds` if non-null.
+/// finite (zero) at zero slip. Returns Re through `reynolds` and f/|u - v| [kg/s] through
+/// `coefficientOut` if non-null.
 inline void dragForce(const double u[3], const double v[3], double radius, double gasDensity,
-                      double gasViscosity, double force[3], double* reynolds = nullptr)
+                      double gasViscosity, double force[3], double* reynolds = nullptr,
+                      double* coefficientOut = nullptr)
 {
     const double slip[3] = {u[0] - v[0], u[1] - v[1], u[2] - v[2]};
     const double slipSpeed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
@@ -55,6 +57,7 @@ inline void dragForce(const double u[3], const double v[3], double radius, doubl
     const double coefficient = 0.25 * dragCoefficientTimesRe(Re) * 3.14159265358979323846 * gasViscosity * radius;
     for (int k = 0; k < 3; ++k) force[k] = coefficient * slip[k];
     if (reynolds) *reynolds = Re;
+    if (coefficientOut) *coefficientOut = coefficient;
 }
 
 // ---------------------------------------------------------------------------

@@ -83,6 +83,7 @@ public:
     std::vector<Vec3> contactForce;      ///< sum of contact forces, last force evaluation [N]
     std::vector<Vec3> contactTorque;     ///< sum of contact torques (without rolling friction) [N m]
     std::vector<double> rollingTorqueMagnitude;  ///< sum of CDT torque magnitudes [N m]
+    std::vector<std::uint8_t> freeFlight;  ///< 1: flies free over the current outer step (FreeFlight.hpp)
     std::vector<Vec3> externalForce;     ///< coupling force (drag ...), filled by the caller [N]
     std::vector<Vec3> externalImpulse;   ///< integral of externalForce dt since last reset [N s]
     std::vector<Vec3> referencePosition; ///< position at the last neighbour-list build

@@ -20,12 +20,14 @@ struct StepProfile {
     double integration = 0.0;      ///< velocity Verlet kicks and drift [s]
     double injection = 0.0;        ///< injectors [s]
     double externalForces = 0.0;   ///< the external force callback [s]
+    double freeFlight = 0.0;       ///< multi-rate stepping: classification and free flight [s]
     std::uint64_t steps = 0;
-    std::uint64_t particleSteps = 0;  ///< sum over steps of the particles stepped
+    std::uint64_t particleSteps = 0;  ///< sum over steps of the particles present (free ones included)
+    std::uint64_t freeParticleSteps = 0;  ///< of which flew free (multi-rate stepping)
 
     double total() const
     {
-        return neighbourSearch + pairContacts + wallContacts + integration + injection + externalForces;
+        return neighbourSearch + pairContacts + wallContacts + integration + injection + externalForces + freeFlight;
     }
     void reset() { *this = StepProfile{}; }
 };

@@ -1,0 +1,70 @@
+#pragma once
+// Multi-rate stepping: which particles may fly free over an outer (gas) step.
+//
+// In a dilute flow most particles touch nothing for most of the time. Over an outer step
+// T = n dt a particle that cannot reach another particle, a wall or the injector's
+// creation zone needs no contact-resolving sub-steps: DEMSystem advances it by ONE
+// velocity-Verlet step of length T (gravity and the external force, i.e. drag, at both
+// ends), while every other particle takes the n sub-steps of length dt.
+//
+// A particle is free when (all bounds conservative):
+//  - it has no contact now (no pair in contact, no wall contact, zero contact force);
+//  - its reach s_i = |v_i| T + 1/2 a_i T^2 + margin, with a_i = safety |F_ext,i|/m_i + |g|
+//    (drag varies little over T: its relaxation time is ~1 s against T ~ 1e-4 s), is at
+//    most maxReach;
+//  - every other particle j is farther than r_i + r_j + s_i + s_j, where a particle in
+//    contact may be thrown by its collisions: its reach uses the speed bound 2 v_max
+//    (a collision at most doubles the speed of the lighter partner of a pair; v_max is
+//    the largest speed present, injection included);
+//  - the nearest wall facet is farther than r_i + s_i;
+//  - it is farther from every injection plane than 2 r_max,inj + r_i + s_i + 2 v_max T
+//    (new particles appear within 2 r of the plane).
+// The wall search uses a copy of the walls whose search grid DEMSystem builds with the
+// reach r_max + skin + maxReach; a particle outside the grid box is never free.
+
+#include "pneuBendDEM/ParticleStore.hpp"
+#include "pneuBendDEM/Types.hpp"
+#include "pneuBendDEM/WallMesh.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace pneuBend {
+namespace dem {
+
+struct MultiRateSettings {
+    bool enabled = false;
+    double maxReach = 2e-3;          ///< largest reach of a free particle [m] (widens the wall grid)
+    double accelerationSafety = 2.0; ///< factor on |F_ext|/m in the reach (>= 1)
+    double margin = 1e-4;            ///< added to every reach [m] (>= 0)
+
+    void validate() const;
+};
+
+/// An injection plane: new particles appear within 2 maxRadius of it, inside outerRadius.
+struct InjectionZone {
+    Vec3 centre = Vec3::Zero();
+    Vec3 normal = Vec3::UnitX();
+    double outerRadius = 0.0;
+    double maxRadius = 0.0;
+    double speed = 0.0;  ///< injection speed [m/s]
+};
+
+class FreeFlightClassifier {
+public:
+    /// Sets particles.freeFlight[i] for the owned particles over an outer step T; returns
+    /// the number of free particles. `inContact[i]` (owned size) marks particles with a
+    /// contact now. Reuses its buffers: no allocation once warmed up.
+    std::size_t classify(ParticleStore& particles, const std::vector<std::uint8_t>& inContact, const WallMesh& walls,
+                         const std::vector<InjectionZone>& injection, const Vec3& gravity, double outerStep,
+                         const MultiRateSettings& settings);
+
+private:
+    std::vector<double> reach_;
+    std::vector<std::int64_t> cellOfParticle_;
+    std::vector<std::uint32_t> cellStart_;
+    std::vector<std::uint32_t> cellParticles_;
+};
+
+}  // namespace dem
+}  // namespace pneuBend

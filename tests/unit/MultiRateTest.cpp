@@ -1,0 +1,224 @@
+// Multi-rate stepping (pneuBendDEM/FreeFlight.hpp): a free particle advanced over one outer
+// step matches its sub-stepped path, every particle that can touch something within the
+// outer step is sub-stepped, and the sub-stepped particles are unaffected by the others
+// flying free.
+
+#include "TestHelpers.hpp"
+
+#include "pneuBendDEM/DragLaw.hpp"
+#include "pneuBendDEM/RandomGenerator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+
+using namespace demTest;
+
+namespace {
+
+constexpr double subStep = 1e-6;        // reference DEM step [s]
+constexpr std::size_t subSteps = 100;   // reference gas step 1e-4 s
+
+// A frozen, sheared and wavy gas field [m/s] (position-dependent, so the drag changes
+// along the path within the outer step)
+Vec3 gasVelocity(const Vec3& x)
+{
+    return Vec3(10.0 + 200.0 * x.y(), 2.0 * std::sin(50.0 * x.x()), 1.0 * std::cos(80.0 * x.z()));
+}
+
+Vec3 dragOn(const ParticleStore& particles, std::size_t i)
+{
+    const Vec3 u = gasVelocity(particles.position[i]);
+    const Vec3& v = particles.velocity[i];
+    const double uu[3] = {u.x(), u.y(), u.z()};
+    const double vv[3] = {v.x(), v.y(), v.z()};
+    double f[3];
+    pneuBend::dem::drag::dragForce(uu, vv, particles.radius[i], 1.225, 1.8e-5, f);
+    return Vec3(f[0], f[1], f[2]);
+}
+
+std::unique_ptr<DEMSystem> makeSystem(bool multiRate, bool walls, const std::vector<ParticleInit>& particles)
+{
+    DEMSettings settings = settingsWithGravity(Vec3(0, -9.81, 0));
+    settings.multiRate.enabled = multiRate;
+    settings.reserveParticles = particles.size() + 8;
+    auto dem = std::make_unique<DEMSystem>(settings);
+    setMaterials(*dem, interaction(0.4, 0.3, 0.005), interaction(0.4, 0.3, 0.005));
+    if (walls) addSurface(*dem, boxSurface(Vec3(-0.02, -0.02, -0.02), Vec3(0.02, 0.02, 0.02), 4));
+    dem->setExternalForceFunctor([](const ParticleStore& p, std::size_t i, double) { return dragOn(p, i); });
+    dem->addParticles(particles);
+    return dem;
+}
+
+// Random non-overlapping particles in the box [-0.018, 0.018]^3 with speeds up to vMax
+std::vector<ParticleInit> randomCloud(std::size_t count, double vMax, std::uint64_t seed)
+{
+    RandomGenerator random(seed);
+    std::vector<ParticleInit> cloud;
+    while (cloud.size() < count) {
+        ParticleInit p;
+        p.radius = random.uniform(1.15e-3, 1.65e-3);
+        p.position = Vec3(random.uniform(-0.018, 0.018), random.uniform(-0.018, 0.018), random.uniform(-0.018, 0.018));
+        bool clear = true;
+        for (const ParticleInit& q : cloud) {
+            if ((q.position - p.position).norm() < q.radius + p.radius + 1e-5) clear = false;
+        }
+        if (!clear) continue;
+        p.velocity = Vec3(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1)) * vMax;
+        p.angularVelocity = Vec3(random.uniform(-50, 50), 0.0, random.uniform(-50, 50));
+        cloud.push_back(p);
+    }
+    return cloud;
+}
+
+} // namespace
+
+// One particle in the sheared, wavy field: 50 outer steps (5 ms) of free flight against 5000
+// sub-steps. Velocity Verlet over T = 1e-4 s has a local velocity error ~T^3 |d2a/dt2|/12;
+// the field's waves (50 1/m at 7 m/s) give |d2a/dt2| ~ 2e5 m/s^4, so ~2e-8 m/s per outer
+// step and ~1e-6 m/s over 50: tolerances 5e-6 m/s and 2e-8 m (1.4e-5 of the radius). The
+// spin (no torque) is exact. The drag impulse the gas receives (externalImpulse) is the
+// particle's momentum change less gravity's, to round-off.
+TEST(MultiRate, FreeParticleMatchesSubSteppedPath)
+{
+    ParticleInit p;
+    p.position = Vec3(0, 0.001, 0);
+    p.velocity = Vec3(7.0, 1.0, 0.5);
+    p.angularVelocity = Vec3(0, 0, 30);
+    auto reference = makeSystem(false, false, {p});
+    auto multiRate = makeSystem(true, false, {p});
+    const double mass = multiRate->particles().mass[0];
+    for (int outer = 0; outer < 50; ++outer) {
+        for (std::size_t k = 0; k < subSteps; ++k) reference->step(subStep);
+        multiRate->beginOuterStep(subStep, subSteps);
+        ASSERT_EQ(multiRate->freeFlightCount(), 1u) << "outer step " << outer;
+        for (std::size_t k = 0; k < subSteps; ++k) multiRate->step(subStep);
+        multiRate->endOuterStep();
+    }
+    const ParticleStore& a = reference->particles();
+    const ParticleStore& b = multiRate->particles();
+    EXPECT_NEAR((a.position[0] - b.position[0]).norm(), 0.0, 2e-8);
+    EXPECT_NEAR((a.velocity[0] - b.velocity[0]).norm(), 0.0, 5e-6);
+    EXPECT_NEAR((a.angularVelocity[0] - b.angularVelocity[0]).norm(), 0.0, 1e-12);
+    const Vec3 momentumChange = mass * (b.velocity[0] - p.velocity) - mass * 0.005 * Vec3(0, -9.81, 0);
+    EXPECT_NEAR((b.externalImpulse[0] - momentumChange).norm(), 0.0, 1e-12 * mass * p.velocity.norm());
+    // The free flight did replace the sub-steps
+    EXPECT_EQ(multiRate->profile().freeParticleSteps, 50u * subSteps);
+}
+
+// Random clouds in a walled box at up to 10 m/s: over one outer step, no particle flagged
+// free touched a particle or a wall in the fully sub-stepped run from the same state; the
+// sub-stepped particles of the multi-rate run follow the reference to round-off (they never
+// interact with free ones: 1e-12 m), the free ones within the free-flight error: local
+// position error ~T^3 |da/dt|/6 with |da/dt| up to ~1e4 m/s^3 at the slips of 25 m/s in
+// this field, so 1e-8 m (1e-5 of the radius).
+TEST(MultiRate, EveryParticleThatCanTouchIsSubStepped)
+{
+    std::size_t freeTotal = 0, touchedTotal = 0, particleTotal = 0;
+    for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+        const std::vector<ParticleInit> cloud = randomCloud(150, 10.0, seed);
+        auto reference = makeSystem(false, true, cloud);
+        auto multiRate = makeSystem(true, true, cloud);
+        // A few outer steps so that contacts and histories exist, in lock-step: the
+        // multi-rate run restarts each outer step from the reference state
+        for (int outer = 0; outer < 4; ++outer) {
+            // Copy the reference state into the multi-rate run (same ids, same order)
+            std::ostringstream state;
+            reference->writeState(state);
+            std::istringstream in(state.str());
+            multiRate->readState(in);
+
+            multiRate->beginOuterStep(subStep, subSteps);
+            std::set<ParticleId> freeIds;
+            const ParticleStore& b = multiRate->particles();
+            for (std::size_t i = 0; i < b.ownedCount(); ++i) {
+                if (b.freeFlight[i]) freeIds.insert(b.id[i]);
+            }
+            std::set<ParticleId> touched;
+            for (std::size_t k = 0; k < subSteps; ++k) {
+                reference->step(subStep);
+                multiRate->step(subStep);
+                const ParticleStore& a = reference->particles();
+                for (std::size_t i = 0; i < a.ownedCount(); ++i) {
+                    if (a.contactForce[i].squaredNorm() > 0.0 || reference->wallContactCount()[i] > 0) {
+                        touched.insert(a.id[i]);
+                    }
+                }
+            }
+            multiRate->endOuterStep();
+            for (ParticleId id : freeIds) {
+                EXPECT_EQ(touched.count(id), 0u) << "seed " << seed << ": particle " << id
+                                                 << " flew free but touched something";
+            }
+            const ParticleStore& a = reference->particles();
+            ASSERT_EQ(a.ownedCount(), b.ownedCount());
+            for (std::size_t i = 0; i < a.ownedCount(); ++i) {
+                const std::int64_t j = b.indexOf(a.id[i]);
+                ASSERT_GE(j, 0);
+                const double tolerance = freeIds.count(a.id[i]) ? 1e-8 : 1e-12;
+                EXPECT_NEAR((a.position[i] - b.position[static_cast<std::size_t>(j)]).norm(), 0.0, tolerance)
+                    << "seed " << seed << " particle " << a.id[i] << (freeIds.count(a.id[i]) ? " (free)" : "");
+            }
+            freeTotal += freeIds.size();
+            touchedTotal += touched.size();
+            particleTotal += a.ownedCount();
+        }
+    }
+    // The test means something: many free particles and many contacts
+    EXPECT_GT(freeTotal, particleTotal / 5);
+    EXPECT_GT(touchedTotal, particleTotal / 20);
+    std::printf("multi-rate: %zu of %zu particle-outer-steps free, %zu touched\n", freeTotal, particleTotal,
+                touchedTotal);
+}
+
+// Off by default and for fewer than two sub-steps; a particle heading for a wall within its
+// reach, or one in contact, is never free.
+TEST(MultiRate, NothingFreeWhenOffOrNearContact)
+{
+    ParticleInit p;
+    p.position = Vec3(0, 0, 0);
+    p.velocity = Vec3(5, 0, 0);
+    auto off = makeSystem(false, true, {p});
+    off->beginOuterStep(subStep, subSteps);
+    EXPECT_EQ(off->freeFlightCount(), 0u);
+    EXPECT_EQ(off->externalForceSkips(), nullptr);
+    off->endOuterStep();
+
+    auto single = makeSystem(true, true, {p});
+    single->beginOuterStep(subStep, 1);
+    EXPECT_EQ(single->freeFlightCount(), 0u);
+    single->endOuterStep();
+
+    // 1 mm from the wall at x = 0.02 (gap 1e-3 - r) moving at 20 m/s: reach 2 mm
+    ParticleInit nearWall = p;
+    nearWall.position = Vec3(0.02 - 1.4e-3 - 1e-3, 0, 0);
+    nearWall.velocity = Vec3(20, 0, 0);
+    auto wall = makeSystem(true, true, {nearWall});
+    wall->beginOuterStep(subStep, subSteps);
+    EXPECT_EQ(wall->freeFlightCount(), 0u);
+    for (std::size_t k = 0; k < subSteps; ++k) wall->step(subStep);
+    wall->endOuterStep();
+
+    // Two touching particles
+    ParticleInit left = p, right = p;
+    left.velocity = Vec3(1, 0, 0);
+    right.position = Vec3(2.75e-3, 0, 0);
+    right.velocity = Vec3(-1, 0, 0);
+    auto pair = makeSystem(true, true, {left, right});
+    for (std::size_t k = 0; k < 5; ++k) pair->step(subStep);
+    pair->beginOuterStep(subStep, subSteps);
+    EXPECT_EQ(pair->freeFlightCount(), 0u);
+    for (std::size_t k = 0; k < subSteps; ++k) pair->step(subStep);
+    pair->endOuterStep();
+
+    // endOuterStep before all sub-steps is a usage error
+    auto early = makeSystem(true, false, {p});
+    early->beginOuterStep(subStep, subSteps);
+    ASSERT_EQ(early->freeFlightCount(), 1u);
+    early->step(subStep);
+    EXPECT_THROW(early->endOuterStep(), std::logic_error);
+}
