@@ -1107,11 +1107,11 @@ void Foam::demCloud::evolve()
     Info<< "demCloud " << cloudName_ << ": " << a.inDomainCount
         << " in domain, " << a.injectedCount << " injected, "
         << a.exitedCount << " exited, " << a.lostCount << " lost; "
-        << nSub << " DEM sub-steps"
-        << (stepFreeFlight_ ? " (" + std::to_string(stepFreeFlight_) + " particles in free flight)" : std::string())
-        << ", " << stepWallTime_/(1e3*dtf)
+        << nSub << " DEM sub-steps, " << stepWallTime_/(1e3*dtf)
         << " s wall time per simulated ms; max Re " << stepMaxRe_
-        << ", coupling number " << stepCouplingNumber_ << nl
+        << ", coupling number " << stepCouplingNumber_
+        << (stepFreeFlight_ ? "; " + std::to_string(stepFreeFlight_) + " in free flight" : std::string()).c_str()
+        << nl
         << "demCloud mass: injected " << a.injectedMass << " kg = in domain "
         << a.inDomainMass << " + exited " << a.exitedMass << " + lost "
         << a.lostMass << " (difference "
