@@ -5,6 +5,8 @@
 #include "demCloud.H"
 #include "demCoreBridge.H"
 #include "cloudAnalysis.H"
+#include "dictionaryChecks.H"
+#include "modelSelection.H"
 #include "pneuBendDEM/DragLaw.hpp"
 
 #include "wallPolyPatch.H"
@@ -56,72 +58,7 @@ namespace
 {
 
 using namespace Foam;
-
-// Stops on any keyword of dict not in allowed (typos must not pass silently)
-void checkKeywords(const dictionary& dict, const wordList& allowed)
-{
-    for (const entry& e : dict)
-    {
-        const word& key = e.keyword();
-        if (key == "FoamFile" || allowed.found(key))
-        {
-            continue;
-        }
-        FatalIOErrorInFunction(dict)
-            << "Unknown keyword '" << key << "' in " << dict.name() << nl
-            << "    allowed keywords: " << allowed
-            << exit(FatalIOError);
-    }
-}
-
-
-// Scalar entry with lo < value (or lo <= value) and value <= hi
-scalar readScalarInRange
-(
-    const dictionary& dict,
-    const word& key,
-    const scalar lo,
-    const scalar hi,
-    const bool loIncluded = false
-)
-{
-    const scalar value = dict.get<scalar>(key);
-    const bool ok =
-        std::isfinite(value)
-     && (loIncluded ? value >= lo : value > lo)
-     && value <= hi;
-    if (!ok)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << key << "' in " << dict.name() << " = " << value
-            << " is outside the allowed range "
-            << (loIncluded ? "[" : "(") << lo << ", " << hi << "]"
-            << exit(FatalIOError);
-    }
-    return value;
-}
-
-
-scalar readPositive(const dictionary& dict, const word& key)
-{
-    return readScalarInRange(dict, key, 0, GREAT);
-}
-
-
-// Word entry that must be one of allowed
-word readChoice(const dictionary& dict, const word& key, const wordList& allowed)
-{
-    const word value = dict.get<word>(key);
-    if (!allowed.found(value))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << key << "' in " << dict.name() << " = " << value
-            << " is not one of the allowed values " << allowed
-            << exit(FatalIOError);
-    }
-    return value;
-}
-
+using namespace Foam::dictionaryChecks;
 
 pneuBend::coupling::ElasticData readElastic(const dictionary& d)
 {
@@ -300,7 +237,8 @@ void Foam::demCloud::construct(const vector& g)
             "cloudName", "coupling", "dragSource", "interpolation",
             "timeStep", "injectionStartTime", "maxImpactSpeed",
             "checkInterval", "interpolationInterval", "multiRate",
-            "multiRateCoeffs", "skin",
+            "multiRateCoeffs", "modelSelection", "modelSelectionCoeffs",
+            "skin",
             "contactModel", "particle", "wall",
             "voidFreeSolidsFractionLimit",
             "particleParticle", "particleWall", "injection", "outlets",
@@ -443,17 +381,6 @@ void Foam::demCloud::construct(const vector& g)
     settings.particleParticle = readPair(dict.subDict("particleParticle"));
     settings.particleWall = readPair(dict.subDict("particleWall"));
 
-    try
-    {
-        core_.reset(new DEMCore(settings));
-    }
-    catch (const CoreError& e)
-    {
-        FatalIOErrorInFunction(dict)
-            << "In " << dict.name() << ": " << e.what()
-            << " (parameter " << e.parameter() << ")" << exit(FatalIOError);
-    }
-
     const polyBoundaryMesh& patches = mesh_.boundaryMesh();
 
     // Walls
@@ -594,6 +521,35 @@ void Foam::demCloud::construct(const vector& g)
         }
     }
 
+    // The numbers that decide the models, and (modelSelection auto) the
+    // least model that keeps the answer
+    const modelSelection selection(dict);
+    const modelSelection::regime regime = reportRegime
+    (
+        settings.particleDensity, injection, inletPatch, inletArea, selection
+    );
+    if (selection.automatic())
+    {
+        word coupling(couplingTypeNames[coupling_]);
+        selection.select
+        (
+            regime, coupling, settings.particleParticleContacts,
+            settings.multiRate
+        );
+        coupling_ = couplingTypeNames[coupling];
+    }
+
+    try
+    {
+        core_.reset(new DEMCore(settings));
+    }
+    catch (const CoreError& e)
+    {
+        FatalIOErrorInFunction(dict)
+            << "In " << dict.name() << ": " << e.what()
+            << " (parameter " << e.parameter() << ")" << exit(FatalIOError);
+    }
+
     try
     {
         for (const label patchi : wallPatches)
@@ -618,7 +574,17 @@ void Foam::demCloud::construct(const vector& g)
             << " (parameter " << e.parameter() << ")" << exit(FatalIOError);
     }
 
-    reportRegime(settings.particleDensity, injection, inletPatch, inletArea);
+
+    if (selection.automatic())
+    {
+        const TimeStepData limits =
+            core_->checkTimeStep(timeStep_, maxImpactSpeed_);
+        timeStep_ = selection.selectTimeStep
+        (
+            mesh_.time().deltaTValue(), limits.contactTime,
+            limits.rayleighTime, maxImpactSpeed_
+        );
+    }
 
     // Sub-step check
     const TimeStepData ts = core_->checkTimeStep(timeStep_, maxImpactSpeed_);
@@ -1218,12 +1184,13 @@ void Foam::demCloud::setMomentumSource(volVectorField& S)
 }
 
 
-void Foam::demCloud::reportRegime
+Foam::modelSelection::regime Foam::demCloud::reportRegime
 (
     const scalar particleDensity,
     const pneuBend::coupling::InjectionData& injection,
     const label inletPatch,
-    const scalar inletArea
+    const scalar inletArea,
+    const modelSelection& selection
 ) const
 {
     // The dimensionless numbers that decide the models, from the case
@@ -1267,7 +1234,21 @@ void Foam::demCloud::reportRegime
         << "    particle response time " << responseTime
         << " s at the injection slip (Re = " << Re << "), Stokes number"
         << " tau_p U/D = " << stokesNumber << " (U = " << gasVelocity
-        << " m/s, D = " << pipeDiameter << " m)" << endl;
+        << " m/s, D = " << pipeDiameter << " m)" << nl;
+
+    // Collisions per particle over its path (the mesh's extents)
+    modelSelection::regime r;
+    r.massLoading = massLoading;
+    r.solidsFraction = inletSolidsFraction;
+    r.meanDiameter = d;
+    r.pathLength = cmptSum(mesh_.bounds().span());
+    r.collisionNumber =
+        selection.collisionNumber(inletSolidsFraction, r.pathLength, d);
+    Info<< "    collision number (collisions per particle over its path)"
+        << " 6 alpha c L/d = " << r.collisionNumber << " (L = "
+        << r.pathLength << " m, c = " << selection.collisionRelativeSpeed()
+        << ")" << endl;
+    return r;
 }
 
 

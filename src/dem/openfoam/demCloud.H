@@ -227,6 +227,7 @@ SourceFiles
 #include "IOdictionary.H"
 #include "Enum.H"
 #include "interpolationCellPoint.H"
+#include "modelSelection.H"
 
 #include <memory>
 #include <vector>
@@ -397,13 +398,15 @@ private:
     // Private Member Functions
 
         //- Prints the dimensionless numbers that decide the models (mass
-        //  loading, injected solids fraction, Stokes number) at start-up
-        void reportRegime
+        //  loading, injected solids fraction, Stokes number, collision
+        //  number) at start-up and returns them
+        modelSelection::regime reportRegime
         (
             const scalar particleDensity,
             const pneuBend::coupling::InjectionData& injection,
             const label inletPatch,
-            const scalar inletArea
+            const scalar inletArea,
+            const modelSelection& selection
         ) const;
 
         //- Particle volume per cell volume, by the cell of the centre
