@@ -1,0 +1,88 @@
+# label: coupled
+# timeout: 600
+#------------------------------------------------------------------------------
+# The two coupling-cost options against the reference treatment, on coarse
+# case A from t = 0 to 0.02 s (two-way, ~90 particles):
+#   reference       interpolationInterval 1, multiRate off
+#   interval10      gas velocity at the particles refreshed every 10 DEM
+#                   sub-steps (the drag law every sub-step)
+#   multiRate       free particles advanced over the whole gas step
+# Checks: every run loses no particle and balances mass and interphase
+# momentum to round-off; multiRate really flies most particle-steps free;
+# the headline numbers agree with the reference: pressure drop to 1e-5
+# relative (the particles change it by ~1e-3), mean particle velocity to
+# 1e-4 relative and mean position to 1e-6 m (the held gas velocity moves by
+# at most 10 sub-steps x 1e-6 s x 12 m/s = 0.12 mm, a 2 % change across a
+# cell; the free flight's error is ~1e-9 m per gas step, see MultiRateTest).
+#------------------------------------------------------------------------------
+. "$PNEUBEND_DIR/tests/cases/coupled_functions"
+coupledCase 0.02 0.02
+foamDictionary -entry timeStep -set 1e-6 constant/cloudProperties > /dev/null
+foamDictionary -entry writeFormat -set ascii system/controlDict > /dev/null
+cp constant/cloudProperties constant/cloudProperties.orig
+
+for variant in reference interval10 multiRate; do
+    cp constant/cloudProperties.orig constant/cloudProperties
+    case $variant in
+        reference)  echo "interpolationInterval 1; multiRate off;" >> constant/cloudProperties ;;
+        interval10) echo "interpolationInterval 10; multiRate off;" >> constant/cloudProperties ;;
+        multiRate)  echo "interpolationInterval 1; multiRate on;" >> constant/cloudProperties ;;
+    esac
+    rm -rf 0.02 postProcessing
+    pneuBendFoam > log.$variant 2>&1 || { tail -30 log.$variant; exit 1; }
+    mkdir -p result.$variant
+    cp -r 0.02/lagrangian result.$variant/
+    cp postProcessing/pressureDrop/0/pressureDrop.dat result.$variant/
+done
+
+"$PNEUBEND_PYTHON" - <<'PYEOF'
+import re, sys
+ok = True
+def check(cond, text):
+    global ok
+    print(('ok   ' if cond else 'FAIL ') + text)
+    ok = ok and cond
+
+def vectors(path):
+    text = open(path).read()
+    return [tuple(float(v) for v in m) for m in re.findall(r'\((\S+) (\S+) (\S+)\)', text)]
+
+def result(variant):
+    base = 'result.%s/lagrangian/demCloud/' % variant
+    positions = vectors(base + 'positions')
+    velocities = vectors(base + 'U')
+    rows = [l.split() for l in open('result.%s/pressureDrop.dat' % variant) if not l.startswith('#')]
+    log = open('log.%s' % variant).read()
+    return positions, velocities, float(rows[-1][3]), log
+
+def mean(vs):
+    return [sum(v[k] for v in vs) / len(vs) for k in range(3)]
+
+ref = result('reference')
+for variant in ('reference', 'interval10', 'multiRate'):
+    positions, velocities, dp, log = result(variant)
+    lost = [int(x) for x in re.findall(r' (\d+) lost;', log)]
+    bal = max(float(x) for x in re.findall(r'momentum balance: .* relative difference (\S+)', log))
+    mass = re.findall(r'\(difference (\S+) kg\)', log)
+    check(lost and lost[-1] == 0 and bal < 1e-12 and max(abs(float(m)) for m in mass) < 1e-15,
+          '%-10s %d particles, none lost, momentum balance %.1e, mass balance to round-off'
+          % (variant, len(positions), bal))
+    if variant == 'reference':
+        continue
+    check(len(positions) == len(ref[0]), '%-10s particle count %d = reference %d' % (variant, len(positions), len(ref[0])))
+    dpError = abs(dp - ref[2]) / ref[2]
+    check(dpError < 1e-5, '%-10s pressure drop %.6f Pa, reference %.6f (relative %.1e < 1e-5)' % (variant, dp, ref[2], dpError))
+    mu, mr = mean(velocities), mean(ref[1])
+    uError = max(abs(a - b) for a, b in zip(mu, mr)) / max(abs(c) for c in mr)
+    check(uError < 1e-4, '%-10s mean particle velocity relative difference %.1e < 1e-4' % (variant, uError))
+    mx, mxr = mean(positions), mean(ref[0])
+    xError = max(abs(a - b) for a, b in zip(mx, mxr))
+    check(xError < 1e-6, '%-10s mean particle position difference %.1e m < 1e-6 m' % (variant, xError))
+
+log = ref[3]
+freeLog = open('log.multiRate').read()
+m = re.search(r'\((\S+) particle-steps at the DEM sub-step, (\S+) of them in free flight\)', freeLog)
+share = float(m.group(2)) / float(m.group(1))
+check(share > 0.3, 'multiRate: %.0f %% of the particle-steps in free flight' % (100 * share))
+sys.exit(0 if ok else 1)
+PYEOF
