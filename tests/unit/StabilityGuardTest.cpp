@@ -194,9 +194,11 @@ TEST(StabilityCheckState, CatchesRunawayOverlapAtUnstableStep)
 
 // A 1 m/s particle-particle impact at dt = 1e-4 s creates energy (the map: KE x 100 and
 // more) while speed (~10 m/s < speedLimit 200) and overlap (0.08 R < 0.5 R) stay within
-// checkState's limits, which have no energy criterion: here the guard is the protection
-// and it refuses the step. Tolerance: energy ratio > 2 (clearly created, not round-off).
-TEST(StabilityCheckState, EnergyCreatingSlowImpactIsRefusedByTheGuard)
+// checkState's limits: its energy check (contact work plus stored Hertz energy, which
+// contacts can only dissipate) catches it, and the start-up guard refuses the step. At the
+// reference step 1e-6 s the same check stays quiet at every impact speed and for the wall.
+// Tolerance: energy ratio > 2 (clearly created, not round-off).
+TEST(StabilityCheckState, EnergyCreatingSlowImpactIsCaughtAndRefused)
 {
     const double dt = 1e-4;
     const StabilityImpact result = impact(false, 1.0, dt);
@@ -204,7 +206,16 @@ TEST(StabilityCheckState, EnergyCreatingSlowImpactIsRefusedByTheGuard)
               << ", checkState " << (result.firstUnhealthy.healthy ? "healthy" : result.firstUnhealthy.summary())
               << "\n";
     EXPECT_GT(result.energyRatio, 2.0);
+    EXPECT_FALSE(result.firstUnhealthy.healthy);
+    EXPECT_TRUE(mentions(result.firstUnhealthy, "energyCreationLimit"));
     const TimeStepReport refused = guard(dt, 1.0);
     EXPECT_EQ(refused.status, TimeStepReport::Status::error);
     EXPECT_GT(refused.rayleighRatio, 0.3);
+    for (const bool wall : {false, true}) {
+        for (const double speed : {1.0, 5.0, 10.0, 15.0}) {
+            const StabilityImpact reference = impact(wall, speed, 1e-6);
+            EXPECT_TRUE(reference.firstUnhealthy.healthy)
+                << (wall ? "wall " : "pair ") << speed << " m/s at 1e-6 s: " << reference.firstUnhealthy.summary();
+        }
+    }
 }

@@ -21,6 +21,7 @@ void DEMSettings::validate() const
     requireInRange("spatialSortInterval", spatialSortInterval, 0.0, 1e9, true, true);
     requirePositive("overlapRatioLimit", overlapRatioLimit);
     requirePositive("speedLimit", speedLimit);
+    requirePositive("energyCreationLimit", energyCreationLimit);
     multiRate.validate();
 }
 
@@ -263,13 +264,20 @@ void DEMSystem::kick(double halfStep)
 {
     const std::size_t n = particles_.ownedCount();
     const Vec3 gravityKick = halfStep * settings_.gravity;
+    double contactWork = 0.0, externalWork = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
         if (isFree(i)) continue;
         const Vec3& external = particles_.externalForce[i];
+        const Vec3 oldVelocity = particles_.velocity[i];
         particles_.velocity[i] +=
             (halfStep * particles_.inverseMass[i]) * (particles_.contactForce[i] + external) + gravityKick;
         particles_.externalImpulse[i] += halfStep * external;
+        // Energy ledger: a kick changes 1/2 m v^2 by exactly h F . (v_old + v_new)/2
+        const Vec3 meanVelocity = 0.5 * (oldVelocity + particles_.velocity[i]);
+        contactWork += halfStep * particles_.contactForce[i].dot(meanVelocity);
+        externalWork += std::abs(halfStep * (external + particles_.mass[i] * settings_.gravity).dot(meanVelocity));
         const double inverseInertiaStep = halfStep * particles_.inverseInertia[i];
+        const double oldSpinSquared = particles_.angularVelocity[i].squaredNorm();
         Vec3 spin = particles_.angularVelocity[i] + inverseInertiaStep * particles_.contactTorque[i];
         const double rollingTorque = particles_.rollingTorqueMagnitude[i];
         if (rollingTorque > 0.0) {
@@ -283,7 +291,11 @@ void DEMSystem::kick(double halfStep)
             }
         }
         particles_.angularVelocity[i] = spin;
+        // (all of the spin's change comes from the contacts: 1/2 I (w_new^2 - w_old^2))
+        contactWork += 0.5 * (spin.squaredNorm() - oldSpinSquared) / particles_.inverseInertia[i];
     }
+    contactWork_ += contactWork;
+    externalWorkMagnitude_ += externalWork;
 }
 
 double DEMSystem::drift(double dt)
@@ -956,6 +968,23 @@ StateDiagnosis DEMSystem::checkState() const
         problem("overlap/radius " + std::to_string(maxOverlapRatio_) + " exceeds overlapRatioLimit " +
                 std::to_string(settings_.overlapRatioLimit) + " (time step too large or stiffness too low?)");
     }
+    // Energy created by the contacts in the window since the last check
+    const double kinetic = kineticEnergy();
+    if (energyWindowStarted_) {
+        const double created = (contactWork_ - windowContactWork_) + (elasticEnergy_ - windowElasticEnergy_);
+        const double scale =
+            kinetic + elasticEnergy_ + (externalWorkMagnitude_ - windowExternalWork_) + 1e-12;
+        if (created > settings_.energyCreationLimit * scale) {
+            problem("the contacts created " + std::to_string(created) + " J since the last check, " +
+                    std::to_string(created / scale) + " of the energy scale " + std::to_string(scale) +
+                    " J (energyCreationLimit " + std::to_string(settings_.energyCreationLimit) +
+                    "; contacts only dissipate: the time step is too large for the contact stiffness)");
+        }
+    }
+    energyWindowStarted_ = true;
+    windowContactWork_ = contactWork_;
+    windowElasticEnergy_ = elasticEnergy_;
+    windowExternalWork_ = externalWorkMagnitude_;
     if (account_.lostCount > 0) {
         problem(std::to_string(account_.lostCount) + " particle(s) lost (penetrated a wall or left the walls' box)");
     }

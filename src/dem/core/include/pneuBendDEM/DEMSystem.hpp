@@ -66,6 +66,10 @@ struct DEMSettings {
     std::size_t reserveParticles = 4096;
     double overlapRatioLimit = 0.5;        ///< checkState: overlap / radius above this is unstable
     double speedLimit = 200.0;             ///< checkState: speeds above this [m/s] are unstable
+    /// checkState: energy created by the contacts since the last check (their work plus the
+    /// change of the stored Hertz energy; contacts can only dissipate) above this fraction
+    /// of the energy scale (kinetic + stored + external work in the window) is unstable
+    double energyCreationLimit = 0.05;
     MultiRateSettings multiRate;           ///< free flight over outer steps (FreeFlight.hpp)
 
     void validate() const;
@@ -198,8 +202,13 @@ public:
 
     /// Time-step check for the smallest particle present or injectable.
     TimeStepReport checkTimeStep(double dt, double maxImpactSpeed) const;
-    /// NaN, excessive overlap, excessive speed, lost particles, mass-balance mismatch.
+    /// NaN, excessive overlap, excessive speed, energy created by the contacts since the
+    /// last call (a step too large for the contact stiffness), lost particles, mass-balance
+    /// mismatch. Each call starts a new window for the energy check.
     StateDiagnosis checkState() const;
+    /// Work of the contact forces and torques on the particles since the start [J]
+    /// (velocity Verlet: exactly the kinetic energy the contacts gave).
+    double contactWork() const { return contactWork_; }
 
     /// Full dynamic state at full precision (particles, contact histories, injector RNGs
     /// and accumulators, account, time). readState requires the same configuration.
@@ -265,6 +274,13 @@ private:
     std::vector<ParticleInit> createdBuffer_;
     std::vector<std::size_t> nearInjectorBuffer_;
     StepProfile profile_;
+    double contactWork_ = 0.0;            // work of contact forces and torques [J]
+    double externalWorkMagnitude_ = 0.0;  // sum of |work| of external forces and gravity [J]
+    // the energy check's window (checkState is a diagnostic: const, it only moves the window)
+    mutable bool energyWindowStarted_ = false;
+    mutable double windowContactWork_ = 0.0;
+    mutable double windowElasticEnergy_ = 0.0;
+    mutable double windowExternalWork_ = 0.0;
     FreeFlightClassifier freeFlightClassifier_;
     WallMesh freeFlightWalls_;  // the walls with a search grid of reach r_max + skin + maxReach
     std::vector<std::uint8_t> inContactBuffer_;
