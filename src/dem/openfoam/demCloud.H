@@ -91,7 +91,8 @@ Description
     particle, Hertz contact time at maxImpactSpeed) is reported at start-up;
     an "error" status stops with FatalIOError on timeStep, a "warning" is a
     Warning.  Every checkInterval gas steps the core's checkState() (NaN,
-    overlaps, speeds, lost particles, mass balance) is called and an
+    overlaps, speeds, energy created by the contacts, lost particles, mass
+    balance) is called, the run profile (wall time by part) is logged, and an
     unhealthy state stops the run with the diagnosis.  Lost particles are
     reported in a Warning with their position and reason.
 
@@ -147,6 +148,19 @@ Usage
     voidFreeSolidsFractionLimit 0.1;  // optional: voidFree warns above this
                                       // peak local solids fraction
     skin                0.4e-3;       // optional, Verlet skin [m]
+    multiRate           on;           // optional (default off): particles
+                                      // that cannot reach a particle, a
+                                      // wall or the injector within the gas
+                                      // step fly free over it in one
+                                      // velocity-Verlet step (FreeFlight.hpp)
+    multiRateCoeffs                   // optional: the reach bounds
+    {
+        maxReach            2e-3;     // [m] largest reach of a free particle
+        accelerationSafety  2;        // factor on |F_drag|/m in the reach
+        margin              1e-4;     // [m] added to every reach
+    }
+    modelSelection      auto;         // optional (default manual): see
+                                      // modelSelection/modelSelection.H
 
     contactModel
     {
