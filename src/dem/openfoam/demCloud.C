@@ -872,12 +872,6 @@ void Foam::demCloud::computeDrag()
               : interpolator_->interpolate(position, celli)
             );
         }
-        if (coupling_ == couplingType::none)
-        {
-            f[3*i] = f[3*i + 1] = f[3*i + 2] = 0;
-            continue;
-        }
-
         const double u[3] = {Ug.x(), Ug.y(), Ug.z()};
         double Re = 0;
         if (coupling_ == couplingType::voidFraction)
