@@ -32,7 +32,7 @@ d = 'postProcessing/cloudAnalysis/0/'
 def table(name):
     return [l.split() for l in open(d + name) if l.strip() and not l.startswith('#')]
 h = np.array(table('holdUp.dat'), float)
-check(h.shape == (600, 9) and (h[:, 1:] >= 0).all(), 'holdUp: 600 x 9, all >= 0')
+check(h.shape == (1200, 9) and (h[:, 1:] >= 0).all(), 'holdUp: 1200 x 9 (0.12 s at 1e-4 s), all >= 0')
 first = np.argmax(h[:, 5] > 0)
 check(h[:, 5].max() > 0 and (h[first:, 6] > 0).all(), 'holdUp: corner zones hold particles from t = %.4f s (max %d)'
       % (h[first, 0], h[:, 5].max()))

@@ -2,7 +2,7 @@
 # timeout: 900
 #------------------------------------------------------------------------------
 # Verification case B (mitre L-bend) coupled, short: the coarse case B with
-# two-way void-free coupling for 0.12 s.  Particles injected at 7 m/s must
+# two-way void-free coupling for 0.12 s (gas step 1e-4 s).  Particles injected at 7 m/s must
 # pass the mitre and reach the vertical pipe (centre y > D/2 = 0.025 m),
 # none is lost (the mitre's concave corner holds particles against two
 # walls), injected mass = in domain + exited to round-off, and the
@@ -26,7 +26,7 @@ def check(cond, text):
     print(('ok   ' if cond else 'FAIL ') + text)
     ok = ok and cond
 counts = re.findall(r'^demCloud demCloud: (\d+) in domain, (\d+) injected, (\d+) exited, (\d+) lost', log, re.M)
-check(len(counts) == 600, '%d gas steps' % len(counts))
+check(len(counts) == 1200, '%d gas steps (0.12 s at 1e-4 s)' % len(counts))
 check(all(c[3] == '0' for c in counts) and 'lost at' not in log, 'no particle lost')
 mass = re.findall(r'^demCloud mass: injected (\S+) kg = in domain (\S+) \+ exited (\S+) \+ lost (\S+) ', log, re.M)
 err = max(abs(float(a) - float(b) - float(c) - float(d)) / max(float(a), 1e-30) for a, b, c, d in mass)
