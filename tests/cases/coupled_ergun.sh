@@ -27,9 +27,10 @@
 # particles per cell and a uniform bed has no other error source than the
 # linear pressure interpolation) and lie within 35 % of Ergun.
 # U = 0.05, 0.3 and 1 m/s (Re_p = rho U d/mu = 6.7, 40, 133), dragSource
-# semiImplicit.  At U = 1 m/s and dt = 1e-3 s the coupling number
-# K dt/rho is 0.94 (K dt/(rho eps) = 2): the explicit drag source must
-# diverge there while semiImplicit is stable; explicit at dt = 2.5e-4 s
+# semiImplicit.  At U = 1 m/s and dt = 1e-3 s K dt/rho is 0.94
+# (K dt/(rho eps) = 2, coupling number N = 2.9 with the slip stiffness):
+# the explicit drag source must be refused there (the guard's limit N = 2)
+# while semiImplicit is stable; explicit at dt = 2.5e-4 s
 # (240 steps) is run and its difference to semiImplicit is reported only
 # (-3.4 %, open: see the end of the script).
 #------------------------------------------------------------------------------
@@ -135,12 +136,20 @@ fail() { tail -30 "$1/log.pneuBendFoam"; exit 1; }
 bedCase "$top/U0.05" 0.05 semiImplicit 2e-3 || fail "$top/U0.05"
 bedCase "$top/U0.3" 0.3 semiImplicit 2e-3 || fail "$top/U0.3"
 bedCase "$top/U1" 1 semiImplicit 1e-3 || fail "$top/U1"
-# explicit at the step of U1 (coupling number K dt/(rho eps) = 2): must blow up
+# explicit at the step of U1 (K dt/(rho eps) = 2; with the Di Felice law's
+# slip stiffness s = 1.5 the coupling number N = s K dt/(rho eps) is 2.9,
+# past the analytic limit 2 of the explicit source): the solver must refuse
+# it with its diagnosis at the first step (before, it diverged after 25 steps)
 if bedCase "$top/U1explicitStiff" 1 explicit 1e-3; then
-    echo "FAIL explicit drag source at K dt/(rho eps) = 2 did not diverge"; exit 1
+    echo "FAIL explicit drag source at K dt/(rho eps) = 2 was not stopped"; exit 1
 fi
-echo "ok   explicit drag source at K dt/(rho eps) = 2 diverged (as expected; semiImplicit at the same step is stable)"
-grep -E "^Courant" "$top/U1explicitStiff/log.pneuBendFoam" | awk 'NR==5||NR==15||NR==25{print "     explicit, step " NR ": max Courant " $NF}'
+if grep -q "Explicit drag source unstable" "$top/U1explicitStiff/log.pneuBendFoam"; then
+    echo "ok   explicit drag source at K dt/(rho eps) = 2 refused: $(grep -m1 -o 'coupling number [0-9.]* > [0-9.]*' "$top/U1explicitStiff/log.pneuBendFoam") (semiImplicit at the same step is stable)"
+else
+    echo "FAIL explicit drag source at K dt/(rho eps) = 2 stopped without the coupling guard's diagnosis:"
+    grep -A3 "FATAL" "$top/U1explicitStiff/log.pneuBendFoam" | head -5
+    exit 1
+fi
 # explicit at a quarter of the step (K dt/(rho eps) = 0.5): stable, same result
 bedCase "$top/U1explicit" 1 explicit 2.5e-4 240 || fail "$top/U1explicit"
 
@@ -200,7 +209,7 @@ for name, U in (('U0.05', 0.05), ('U0.3', 0.3), ('U1', 1.0), ('U1explicit', 1.0)
     check(abs(dpdx / ergun - 1) < 0.35, '%s: within 35 %% of Ergun (%.1f %%)' % (name, 100 * (dpdx / ergun - 1)))
     log = open(os.path.join(case, 'log.pneuBendFoam')).read()
     cn = [float(c) for c in re.findall(r'coupling number (\S+)', log)]
-    print('     coupling number K dt/rho (last step) %.3g' % cn[-1])
+    print('     coupling number N = dt s K/(rho alphac) (last step) %.3g' % cn[-1])
     if name != 'U1explicit':
         b = [float(x) for x in re.findall(r'^semiImplicit drag balance: .* relative difference (\S+)', log, re.M)]
         print('     semi-implicit interphase balance (gas source with u^(n+1) vs particle impulse): last step %.2e, max %.2e' % (b[-1], max(b)))

@@ -72,3 +72,29 @@ TEST(DiFeliceDrag, StokesLimit)
     const double expected = 3.0 * pi * muGas * 2 * R * std::pow(a, -2.7) * w;
     EXPECT_NEAR(f[0], expected, 2e-3 * expected);
 }
+
+// The slip stiffness of the Di Felice law at fixed alpha_c (chi varies with Re_p) against a
+// central difference of the force (relative step 1e-5), over the branches and alpha_c
+// 0.4 ... 1; at alpha_c = 1 it is the single-sphere factor.  Tolerance 1e-7.
+TEST(DiFeliceDrag, SlipStiffnessFactor)
+{
+    const double radius = 1.0e-3;
+    const double v[3] = {0.0, 0.0, 0.0};
+    for (const double alpha : {0.4, 0.6, 0.9, 1.0})
+    {
+        for (const double Rep : {0.2, 2.0, 31.6, 150.0, 900.0, 3000.0})
+        {
+            const double w = Rep * muGas / (alpha * rhoGas * 2.0 * radius);
+            const double h = 1e-5;
+            const double up[3] = {w * (1.0 + h), 0.0, 0.0}, um[3] = {w * (1.0 - h), 0.0, 0.0};
+            double fp[3], fm[3];
+            drag::dragForceDiFelice(up, v, radius, rhoGas, muGas, alpha, fp);
+            drag::dragForceDiFelice(um, v, radius, rhoGas, muGas, alpha, fm);
+            const double slope =
+                (std::log(fp[0]) - std::log(fm[0])) / (std::log1p(h) - std::log1p(-h));
+            EXPECT_NEAR(drag::diFeliceStiffnessFactor(Rep, alpha), slope, 1e-7)
+                << "alpha_c = " << alpha << ", Re_p = " << Rep;
+        }
+    }
+    EXPECT_DOUBLE_EQ(drag::diFeliceStiffnessFactor(150.0, 1.0), drag::dragStiffnessFactor(150.0));
+}

@@ -147,3 +147,25 @@ TEST(DragLaw, StokesVelocityRelaxation)
     const double momentum = dem.particles().mass[0] * dem.particles().velocity[0].x();
     EXPECT_NEAR(dem.particles().externalImpulse[0].x(), momentum, 1e-12 * momentum);
 }
+
+// The slip stiffness d ln|f| / d ln|w| of the law against a central difference of the
+// force itself (relative step 1e-5: truncation ~1e-10, round-off ~1e-11) in each branch,
+// and its branch values: 1 (Stokes), 2 (Newton).  Tolerance 1e-7.
+TEST(DragLaw, SlipStiffnessFactor)
+{
+    const double radius = 1.4e-3, rho = 1.2, mu = 1.8e-5;
+    const double v[3] = {0.0, 0.0, 0.0};
+    for (const double Re : {0.1, 0.4, 0.7, 5.0, 60.0, 400.0, 999.0, 1500.0, 2e4})
+    {
+        const double w = Re * mu / (rho * 2.0 * radius);
+        const double h = 1e-5;
+        const double up[3] = {w * (1.0 + h), 0.0, 0.0}, um[3] = {w * (1.0 - h), 0.0, 0.0};
+        double fp[3], fm[3];
+        drag::dragForce(up, v, radius, rho, mu, fp);
+        drag::dragForce(um, v, radius, rho, mu, fm);
+        const double slope = (std::log(fp[0]) - std::log(fm[0])) / (std::log1p(h) - std::log1p(-h));
+        EXPECT_NEAR(drag::dragStiffnessFactor(Re), slope, 1e-7) << "Re = " << Re;
+    }
+    EXPECT_DOUBLE_EQ(drag::dragStiffnessFactor(0.3), 1.0);
+    EXPECT_DOUBLE_EQ(drag::dragStiffnessFactor(5e3), 2.0);
+}

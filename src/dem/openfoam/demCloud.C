@@ -240,7 +240,7 @@ void Foam::demCloud::construct(const vector& g)
             "multiRateCoeffs", "modelSelection", "modelSelectionCoeffs",
             "skin",
             "contactModel", "particle", "wall",
-            "voidFreeSolidsFractionLimit",
+            "voidFreeSolidsFractionLimit", "explicitCouplingLimit",
             "particleParticle", "particleWall", "injection", "outlets",
             "wallPatches", "debugCell", "debugSource", "analysis",
             "particleMotion", "manualInjection"
@@ -278,6 +278,8 @@ void Foam::demCloud::construct(const vector& g)
     checkInterval_ = dict.getOrDefault<label>("checkInterval", 100);
     voidFreeSolidsFractionLimit_ = dict.found("voidFreeSolidsFractionLimit")
         ? readScalarInRange(dict, "voidFreeSolidsFractionLimit", 0, 1) : 0.1;
+    explicitCouplingLimit_ = dict.found("explicitCouplingLimit")
+        ? readPositive(dict, "explicitCouplingLimit") : explicitCouplingLimit_;
     if (checkInterval_ < 1)
     {
         FatalIOErrorInFunction(dict)
@@ -809,6 +811,7 @@ void Foam::demCloud::computeDrag()
     const double* r = core.radii();
     double* f = core.externalForces();
     dragCoefficient_.assign(n, 0.0);
+    dragReynolds_.assign(n, 0.0);
 
     // The cell of each particle (a walk from its last cell) and the gas
     // velocity there: every interpolationInterval sub-steps, and at once for
@@ -886,6 +889,7 @@ void Foam::demCloud::computeDrag()
             stepMaxRe_ = max(stepMaxRe_, Re);
             dragCoefficient_[i] =
                 pneuBend::dem::drag::diFeliceCoefficient(Re, r[i], muGas_, a);
+            dragReynolds_[i] = Re;
             continue;
         }
         // (and the drag coefficient f/|u - v| = 1/4 (C_D Re) pi mu R [kg/s])
@@ -894,6 +898,7 @@ void Foam::demCloud::computeDrag()
             u, v + 3*i, r[i], rhoGas_, muGas_, f + 3*i, &Re,
             &dragCoefficient_[i]
         );
+        dragReynolds_[i] = Re;
         stepMaxRe_ = max(stepMaxRe_, Re);
     }
     dragTime_ += wallClock() - dragStart;
@@ -1030,24 +1035,59 @@ void Foam::demCloud::evolve()
     core_->resetExternalImpulse();
     totalParticleImpulse_ += stepParticleImpulse_;
 
-    // Stiffness of the explicit coupling: dt_f sum(f/|u - v|)/(rho_g V) per
-    // cell, the fraction of the slip the gas of a cell loses to its
-    // particles in one gas step (explicit drag source: must stay well below 1)
+    // Coupling number of each cell, the stiffness of the drag coupling over
+    // one gas step (see Description):
+    //     N = dt_f sum_i k_i/(rho_g alphac V) + max_i dt_f k_i/m_i,
+    // k_i = df_i/d|u - v_i| = s(Re_i) f_i/|u - v_i| [kg/s] with the law's
+    // slip stiffness s (DragLaw.hpp: 1 Stokes ... 2 Newton): the gas's share
+    // and the particles' share (frozen particles: none).  The explicit drag
+    // source multiplies the cell's gas-particle slip by about 1 - N per gas
+    // step.
     stepCouplingNumber_ = 0;
     cellDragCoefficient_ = 0;
     if (twoWay())
     {
         scalarField cellCoefficient(mesh_.nCells(), Zero);
+        scalarField cellStiffness(mesh_.nCells(), Zero);
+        scalarField cellResponse(mesh_.nCells(), Zero);
         const std::size_t n = min(core_->size(), dragCoefficient_.size());
         const std::uint64_t* ids = core_->ids();
+        const double* m = core_->masses();
         for (std::size_t i = 0; i < n; ++i)
         {
-            cellCoefficient[cellOfId_[ids[i]]] += dragCoefficient_[i];
+            const label celli = cellOfId_[ids[i]];
+            const scalar stiffness = dragCoefficient_[i]*
+            (
+                coupling_ == couplingType::voidFraction
+              ? pneuBend::dem::drag::diFeliceStiffnessFactor
+                (
+                    dragReynolds_[i], alphac_[celli]
+                )
+              : pneuBend::dem::drag::dragStiffnessFactor(dragReynolds_[i])
+            );
+            cellCoefficient[celli] += dragCoefficient_[i];
+            cellStiffness[celli] += stiffness;
+            if (!frozen_)
+            {
+                cellResponse[celli] =
+                    max(cellResponse[celli], dtf*stiffness/m[i]);
+            }
         }
         cellDragCoefficient_ = cellCoefficient;
-        stepCouplingNumber_ =
-            gMax(cellCoefficient/(rhoGas_*mesh_.V()))*dtf;
-        maxCouplingNumber_ = max(maxCouplingNumber_, stepCouplingNumber_);
+        const scalarField N
+        (
+            dtf*cellStiffness/(rhoGas_*alphac_*mesh_.V()) + cellResponse
+        );
+        const label worst = findMax(N);
+        if (worst >= 0)
+        {
+            stepCouplingNumber_ = N[worst];
+            maxCouplingNumber_ = max(maxCouplingNumber_, stepCouplingNumber_);
+            if (!semiImplicit_)
+            {
+                checkExplicitCoupling(worst, stepCouplingNumber_);
+            }
+        }
     }
 
     if (coupling_ == couplingType::voidFraction)
@@ -1127,6 +1167,75 @@ void Foam::demCloud::evolve()
         writeProfile();
     }
     analysisTime_ += wallClock() - analysisStart;
+}
+
+
+void Foam::demCloud::checkExplicitCoupling
+(
+    const label worst,
+    const scalar couplingNumber
+)
+{
+    if
+    (
+        couplingNumber <= 1
+     || (explicitCouplingWarned_ && couplingNumber <= explicitCouplingLimit_)
+    )
+    {
+        return;
+    }
+    const Time& runTime = mesh_.time();
+    const scalar dtf = runTime.deltaTValue();
+
+    // What the worst cell holds: its particles against its gas
+    label nInCell = 0;
+    scalar particleMass = 0;
+    {
+        const std::size_t n = core_->size();
+        const std::uint64_t* ids = core_->ids();
+        const double* m = core_->masses();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (cellOfId_[ids[i]] == worst)
+            {
+                ++nInCell;
+                particleMass += m[i];
+            }
+        }
+    }
+    const scalar gasMass = rhoGas_*alphac_[worst]*mesh_.V()[worst];
+    // N scales with dt_f: N = 1 (a slip that decays without overshoot) at
+    const scalar safeDeltaT = dtf/couplingNumber;
+
+    OStringStream where;
+    where
+        << "in cell " << worst << " at " << mesh_.C()[worst] << " (volume "
+        << mesh_.V()[worst] << " m^3, " << nInCell << " particle(s) of "
+        << particleMass << " kg against " << gasMass << " kg of gas)";
+
+    if (couplingNumber > explicitCouplingLimit_)
+    {
+        FatalErrorInFunction
+            << "Explicit drag source unstable at t = " << runTime.timeName()
+            << " s: coupling number " << couplingNumber << " > "
+            << explicitCouplingLimit_ << " ('explicitCouplingLimit' in "
+            << dict_.name() << ") " << where.str().c_str() << "." << nl
+            << "    The explicit source multiplies the gas-particle slip there"
+            << " by about 1 - N = " << 1 - couplingNumber << " per gas step:"
+            << " it grows (analytic limit N < 2; monotone for N < 1)." << nl
+            << "    Use 'dragSource semiImplicit' in " << dict_.name()
+            << " (stable at any coupling number) or deltaT <= " << safeDeltaT
+            << " s in system/controlDict (N = 1)." << exit(FatalError);
+    }
+    WarningInFunction
+        << "Coupling number " << couplingNumber << " > 1 at t = "
+        << runTime.timeName() << " s with dragSource explicit "
+        << where.str().c_str() << ": the slip overshoots and changes sign"
+        << " every gas step there (inaccurate; unstable above "
+        << explicitCouplingLimit_ << ", 'explicitCouplingLimit')." << nl
+        << "    Use 'dragSource semiImplicit' or deltaT <= " << safeDeltaT
+        << " s (N = 1). (Warned once.)" << endl;
+    explicitCouplingWarned_ = true;
 }
 
 
@@ -1229,6 +1338,54 @@ Foam::modelSelection::regime Foam::demCloud::reportRegime
         << " s at the injection slip (Re = " << Re << "), Stokes number"
         << " tau_p U/D = " << stokesNumber << " (U = " << gasVelocity
         << " m/s, D = " << pipeDiameter << " m)" << nl;
+
+    // Coupling number of one particle of the largest size at the injection
+    // slip in the smallest cell (near the wall the rope puts single
+    // particles into cells of barely their volume):
+    //     N_1 = dt_f k (1/m_gas + 1/m_p),  k = s(Re) f/|u - v|
+    if (twoWay() && injection.massFlowRate > 0)
+    {
+        const scalar R = injection.maxRadius;
+        const scalar particleVolume =
+            4.0/3.0*constant::mathematical::pi*R*R*R;
+        const scalar smallestCell = gMin(mesh_.V());
+        const scalar gasMass =
+            rhoGas_*max
+            (
+                coupling_ == couplingType::voidFraction
+              ? smallestCell - particleVolume : smallestCell,
+                1e-3*smallestCell
+            );
+        const double u[3] = {gasVelocity, 0, 0};
+        const double v[3] =
+            {injection.velocity[0], injection.velocity[1], injection.velocity[2]};
+        double force[3], beta = 0, slipRe = 0;
+        pneuBend::dem::drag::dragForce
+        (
+            u, v, R, rhoGas_, muGas_, force, &slipRe, &beta
+        );
+        const scalar dtf = mesh_.time().deltaTValue();
+        const scalar N1 =
+            dtf*beta*pneuBend::dem::drag::dragStiffnessFactor(slipRe)
+           *(1/gasMass + 1/(particleDensity*particleVolume));
+        Info<< "    coupling number of one particle of d = " << 2*R
+            << " m at the injection slip in the smallest cell (" << smallestCell
+            << " m^3, " << smallestCell/particleVolume << " particle volumes): "
+            << N1 << " (dragSource "
+            << (semiImplicit_ ? "semiImplicit: stable at any N)"
+                : "explicit: monotone below 1, stable below 2)") << nl;
+        if (!semiImplicit_ && N1 > 1)
+        {
+            WarningInFunction
+                << "One particle of d = " << 2*R << " m in the smallest cell"
+                << " gives a coupling number " << N1 << " > 1 with dragSource"
+                << " explicit: the gas-particle slip overshoots there (the run"
+                << " stops above 'explicitCouplingLimit' "
+                << explicitCouplingLimit_ << ")." << nl
+                << "    Use 'dragSource semiImplicit' in " << dict_.name()
+                << " or deltaT <= " << dtf/N1 << " s (N = 1)." << endl;
+        }
+    }
 
     // Collisions per particle over its path (the mesh's extents)
     modelSelection::regime r;

@@ -115,10 +115,21 @@ Description
         [J/m^2]; see pneuBendDEM/WallWear.hpp).  ParaView shows them on the
         wall patch.
 
-    Coupling number (logged each gas step): dt_f sum_i(f_i/|u - v_i|)/(rho_g V)
-    of the worst cell, the fraction of its slip the gas of a cell gives to its
-    particles per gas step; the explicit drag source needs it well below 1
-    (base case: < 0.01).
+    Coupling number (logged each gas step), of the worst cell:
+        N = dt_f sum_i k_i/(rho_g alphac V) + max_i dt_f k_i/m_i,
+        k_i = s(Re_i) f_i/|u - v_i|,
+    with s = d ln f/d ln|u - v| the drag law's slip stiffness (1 Stokes,
+    2 Newton; DragLaw.hpp dragStiffnessFactor, diFeliceStiffnessFactor):
+    the gas's and the (moving) particles' share of the slip the coupling
+    removes in one gas step.  Linearised, the explicit drag source multiplies
+    a cell's gas-particle slip by 1 - N per gas step: monotone for N < 1,
+    stable for N < 2; semiImplicit by 1 - N/(1 + N/s), stable at any N.
+    Both are confirmed by runs (benchmarks/stabilityMap/coupling).  With
+    dragSource explicit the run warns once above N = 1 and stops with the
+    diagnosis (cell, particles, safe deltaT) above explicitCouplingLimit
+    (default 2) before the unstable step is taken.  At start-up the report
+    gives N of one particle of the largest size at the injection slip in the
+    smallest cell, with a Warning above 1 (explicit).  Base case A: N < 0.1.
 
     Diagnostic (DebugSwitches { demCloud 2; }): the entries
     debugCell (x y z) and debugSource (Sx Sy Sz) in cloudProperties add a
@@ -146,6 +157,8 @@ Usage
     maxImpactSpeed      15;           // [m/s] for the contact-time check
     checkInterval       100;          // gas steps between state checks
     voidFreeSolidsFractionLimit 0.1;  // optional: voidFree warns above this
+    explicitCouplingLimit 2;          // optional: dragSource explicit stops
+                                      // above this coupling number (default 2)
                                       // peak local solids fraction
     skin                0.4e-3;       // optional, Verlet skin [m]
     multiRate           on;           // optional (default off): particles
@@ -322,6 +335,11 @@ private:
         scalar voidFreeSolidsFractionLimit_ = 0.1;
         bool voidFreeWarned_ = false;
 
+        //- dragSource explicit: stop above this coupling number (warn once
+        //  above 1)
+        scalar explicitCouplingLimit_ = 2;
+        bool explicitCouplingWarned_ = false;
+
         //- The wall patches given to the core, in its face order
         labelList wallPatches_;
 
@@ -390,6 +408,9 @@ private:
         //- f/|u - v| of each particle at the last drag evaluation [kg/s]
         std::vector<double> dragCoefficient_;
 
+        //- Reynolds number of each particle's last drag evaluation
+        std::vector<double> dragReynolds_;
+
         // Coupling options (voidFraction, semiImplicit, frozen particles)
 
             //- dragSource semiImplicit
@@ -447,6 +468,11 @@ private:
 
         //- The drag callback of every sub-step
         void computeDrag();
+
+        //- dragSource explicit: warn (once) for a coupling number N > 1 in
+        //  the worst cell, stop with the diagnosis above
+        //  explicitCouplingLimit
+        void checkExplicitCoupling(const label worst, const scalar N);
 
         //- alphac_ from the particles' volumes in their cells
         void updateVoidFraction();

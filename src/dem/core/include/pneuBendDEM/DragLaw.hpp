@@ -42,6 +42,21 @@ inline double dragCoefficientTimesRe(double Re)
     return 0.44 * Re;
 }
 
+/// Slip stiffness of the law, d ln|f| / d ln|u - v| = 1 + d ln(C_D Re) / d ln Re:
+/// 1 in the Stokes range, 1 + 0.687 c/(1 + c) with c = 0.15 Re^0.687 (Schiller-Naumann),
+/// 2 on the Newton plateau.  The drag's derivative with the slip is this factor times
+/// f/|u - v|: the stiffness an explicit drag source has to resolve.
+inline double dragStiffnessFactor(double Re)
+{
+    if (Re <= 0.5) return 1.0;
+    if (Re <= 1000.0)
+    {
+        const double c = 0.15 * std::pow(Re, 0.687);
+        return 1.0 + 0.687 * c / (1.0 + c);
+    }
+    return 2.0;
+}
+
 /// Drag force [N] on a sphere of `radius` with velocity v in gas velocity u.
 /// Written as f = 1/8 (C_D Re) pi mu_g D (u - v), which equals the form above and stays
 /// finite (zero) at zero slip. Returns Re through `reynolds` and f/|u - v| [kg/s] through
@@ -87,6 +102,21 @@ inline double diFeliceCoefficient(double Rep, double radius, double gasViscosity
 {
     return 0.25 * dragCoefficientTimesRe(Rep) * 3.14159265358979323846 * gasViscosity * radius
            * std::pow(voidFraction, 1.0 - diFeliceExponent(Rep));
+}
+
+/// Slip stiffness of the Di Felice law, d ln|f| / d ln|u - v| at fixed voidFraction:
+/// dragStiffnessFactor(Re_p) - ln(alpha_c) d chi / d ln Re_p, with
+/// d chi / d ln Re_p = -0.65 a exp(-a^2/2) / ln 10, a = 1.5 - log10 Re_p.
+inline double diFeliceStiffnessFactor(double Rep, double voidFraction)
+{
+    double factor = dragStiffnessFactor(Rep);
+    if (Rep > 0.0)
+    {
+        const double a = 1.5 - std::log10(Rep);
+        const double chiSlope = -0.65 * a * std::exp(-0.5 * a * a) / std::log(10.0);
+        factor -= std::log(voidFraction) * chiSlope;
+    }
+    return factor;
 }
 
 /// Di Felice drag force [N] at gas volume fraction voidFraction in (0, 1]; returns Re_p
