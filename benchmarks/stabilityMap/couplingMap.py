@@ -271,7 +271,7 @@ def studyVoidFree(results, work, short):
             'drag: the drag on the particles per bed volume [N/m^3] (the solver\'s momentum balance, last step);',
             'analytic: plug flow, voidFraction n f_DiFelice(alphac, Us/alphac), voidFree n f_single(Us)',
             'error: voidFree against voidFraction (the voidage voidFree neglects); failure |error| > 10 %;',
-            'warned: the solver\'s voidFreeSolidsFractionLimit warning (default 0.1)']))
+            'warned: the solver\'s voidFreeSolidsFractionLimit warning (default 0.03)']))
         f.write('# spacing/d alpha_p coupling drag[N/m^3] analytic[N/m^3] outcome warned wall[s]\n')
         for r in rows:
             f.write('%.6g %.6g %s %.6g %.6g %s %s %.2f\n' % r)
@@ -383,7 +383,7 @@ def plotVoidFree(results):
     axes[1].plot(a, [100 * abs(float(r[3])) for r in errors], 'o-', color='tab:orange',
                  label='|voidFree / voidFraction - 1|')
     axes[1].axhline(10, color='k', lw=1, ls=':', label='10 % (failure)')
-    axes[1].axvline(0.1, color='tab:orange', lw=1.2, ls='-.', label='voidFreeSolidsFractionLimit (warning) 0.1')
+    axes[1].axvline(0.03, color='tab:orange', lw=1.2, ls='-.', label='voidFreeSolidsFractionLimit (warning) 0.03')
     axes[1].set_ylabel('error of voidFree [%]')
     axes[1].set_yscale('log')
     axes[1].legend(fontsize=7)

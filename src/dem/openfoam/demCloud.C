@@ -277,7 +277,8 @@ void Foam::demCloud::construct(const vector& g)
         ? readPositive(dict, "maxImpactSpeed") : 15.0;
     checkInterval_ = dict.getOrDefault<label>("checkInterval", 100);
     voidFreeSolidsFractionLimit_ = dict.found("voidFreeSolidsFractionLimit")
-        ? readScalarInRange(dict, "voidFreeSolidsFractionLimit", 0, 1) : 0.1;
+        ? readScalarInRange(dict, "voidFreeSolidsFractionLimit", 0, 1)
+        : voidFreeSolidsFractionLimit_;
     explicitCouplingLimit_ = dict.found("explicitCouplingLimit")
         ? readPositive(dict, "explicitCouplingLimit") : explicitCouplingLimit_;
     if (checkInterval_ < 1)
@@ -1159,8 +1160,10 @@ void Foam::demCloud::evolve()
                     << " > " << voidFreeSolidsFractionLimit_
                     << " ('voidFreeSolidsFractionLimit' in " << dict_.name()
                     << ") with coupling voidFree: the gas displaced by the"
-                    << " particles is no longer negligible there; consider"
-                    << " coupling voidFraction" << endl;
+                    << " particles is no longer negligible there (in a uniform"
+                    << " bed voidFree's drag is 10 % low at 0.034, 35 % at 0.13:"
+                    << " benchmarks/stabilityMap/results/voidFree.txt);"
+                    << " consider coupling voidFraction" << endl;
                 voidFreeWarned_ = true;
             }
         }

@@ -156,7 +156,9 @@ Usage
     injectionStartTime  0.5;          // [s] the gas develops alone before
     maxImpactSpeed      15;           // [m/s] for the contact-time check
     checkInterval       100;          // gas steps between state checks
-    voidFreeSolidsFractionLimit 0.1;  // optional: voidFree warns above this
+    voidFreeSolidsFractionLimit 0.03; // optional: voidFree warns above this
+                                      // peak solids fraction (default 0.03:
+                                      // its drag is 10 % low at 0.034)
     explicitCouplingLimit 2;          // optional: dragSource explicit stops
                                       // above this coupling number (default 2)
                                       // peak local solids fraction
@@ -332,7 +334,8 @@ private:
         std::unique_ptr<cloudAnalysis> analysis_;
 
         //- voidFree: warn (once) above this peak local solids fraction
-        scalar voidFreeSolidsFractionLimit_ = 0.1;
+        //  (the stability map: a uniform bed's drag is 10 % low at 0.034)
+        scalar voidFreeSolidsFractionLimit_ = 0.03;
         bool voidFreeWarned_ = false;
 
         //- dragSource explicit: stop above this coupling number (warn once
