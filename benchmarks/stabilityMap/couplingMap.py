@@ -31,6 +31,7 @@ particles per bed volume against the analytic plug-flow value of each law;
 voidFree's departure from voidFraction is the error of neglecting the voidage.
 
 Usage: couplingMap.py RESULTS WORK [-short] [study ...]
+       couplingMap.py -plot RESULTS      (the figures again from the tables)
 """
 import math
 import os
@@ -307,17 +308,20 @@ def plotDragSource(results):
     ax.plot(Ns, [abs(1 - N) for N in Ns], '-', color='tab:red', lw=1, label='explicit, analytic |1 - N|')
     for sv, style in ((1.0, '--'), (2.0, ':')):
         ax.plot(Ns, [abs(1 - N / (1 + N / sv)) for N in Ns], style, color='tab:blue', lw=1,
-                label='semiImplicit, analytic |1 - N/(1 + N/s)|, s = %g' % sv)
+                label='semiImplicit, analytic |1 - N/(1 + N/s)|, slip stiffness s = %g' % sv)
     markers = {'gasStep': 'o', 'cellVolume': 's', 'particleSize': '^'}
     for r in rows:
-        N, G = float(r[4]), float(r[7]) * (1 + float(r[6]))
+        N, s, D, G = float(r[4]), float(r[5]), float(r[6]), float(r[7])
+        # the viscosity's share taken out: explicit G (1 + D), semiImplicit
+        # G (1 + N/s + D)/(1 + N/s)
+        G *= (1 + D) if r[3] == 'explicit' else (1 + N / s + D) / (1 + N / s)
         colour = 'tab:red' if r[3] == 'explicit' else 'tab:blue'
         failed = r[10] not in ('stable', 'warned')
         y = G if G == G else 3.0
         ax.plot(N, min(y, 3.0), markers[r[0]], color=colour, ms=6 if not failed else 8,
                 mfc='none' if failed else colour)
     for series, m in markers.items():
-        ax.plot([], [], m, color='grey', label='runs: %s (open: diverged)' % series)
+        ax.plot([], [], m, color='grey', label='runs: %s (red explicit, blue semiImplicit; open: diverged)' % series)
     ax.axhline(1, color='k', lw=1, ls=':')
     ax.axvline(1, color='tab:orange', lw=1.2, ls='-.')
     ax.axvline(2, color='tab:red', lw=1.2, ls='-.')
@@ -327,8 +331,9 @@ def plotDragSource(results):
     ax.set_xlim(10 ** -1.5, 10 ** 0.8)
     ax.set_ylim(1e-2, 4)
     ax.set_xlabel('coupling number N = dt sum(s f/|u - v|)/(rho alphac V)')
-    ax.set_ylabel('amplification per gas step, viscosity removed: G (1 + D)')
-    ax.set_title('Drag source by runs (periodic fixed bed, shear perturbation): explicit fails at N = 2\n'
+    ax.set_ylabel('amplification per gas step G, the viscous damping D taken out')
+    ax.set_title('Drag source by runs (periodic fixed beds, shear perturbation): explicit fails at N = 2, '
+                 'semiImplicit never\n'
                  'guard: warning at N > 1 -.- orange, refusal at N > 2 (explicitCouplingLimit) -.- red, shaded',
                  fontsize=8)
     ax.legend(fontsize=7, loc='lower right')
@@ -409,6 +414,10 @@ def header(study, lines):
 
 
 def main(argv):
+    if argv[1:2] == ['-plot']:
+        plotDragSource(argv[2])
+        plotVoidFree(argv[2])
+        return
     results, work = argv[1], argv[2]
     short = '-short' in argv[3:]
     studies = [a for a in argv[3:] if not a.startswith('-')] or ['dragSource', 'voidFree']
