@@ -1,9 +1,13 @@
 // Gas stability guards, after CourantNo.H each time step:
 // - PISO mode (one outer corrector) is stable only below a Courant number of
 //   about 1: above it a warning with the safe time step, once;
-// - a Courant number past maxCourantDivergence (default 100; the cases run
-//   at about 1) means the gas has diverged: stop with the diagnosis instead
-//   of writing garbage.
+// - a Courant number past maxCourantDivergence means the gas has diverged or
+//   is about to: stop with the diagnosis instead of writing garbage.  Default
+//   15: the stability map (benchmarks/stabilityMap/results/gasCourant.txt)
+//   has the developed flow stable to Co 19 for 1-3 outer correctors and
+//   diverging from Co 20, too slowly for a limit of 100 in PISO mode (runs at
+//   Co 20-54 ended with the pressure drop off by a factor up to 200); the
+//   cases run at about 1.
 if (!std::isfinite(CoNum) || CoNum > maxCourantDivergence)
 {
     FatalErrorInFunction

@@ -104,12 +104,12 @@ int main(int argc, char *argv[])
 
     // Gas stability guards (gasStabilityCheck.H)
     const scalar maxCourantDivergence =
-        pimple.dict().lookupOrDefault<scalar>("maxCourantDivergence", 100);
+        pimple.dict().lookupOrDefault<scalar>("maxCourantDivergence", 15);
     if (maxCourantDivergence <= 1)
     {
         FatalIOErrorInFunction(pimple.dict())
             << "Entry 'maxCourantDivergence' in " << pimple.dict().name()
-            << " must be > 1 (default 100), found " << maxCourantDivergence
+            << " must be > 1 (default 15), found " << maxCourantDivergence
             << exit(FatalIOError);
     }
     bool courantWarned = false;
