@@ -1,0 +1,63 @@
+# label: coupled
+# timeout: 300
+#------------------------------------------------------------------------------
+# The speed setting of the tutorials: one keyword, `speed reference | fast`
+# in system/caseSettings, switches base case A between the reference study's
+# settings and the speed-accuracy chart's recommended fast setting.  On the
+# coarse mesh, with the particles injected from t = 0, each setting runs
+# 20 gas steps; the log must show the setting's gas step, DEM sub-step and
+# multi-rate stepping, the mass must balance, and the cloud's dictionary
+# must not keep the `speed` keyword (cloudProperties refuses unknown ones).
+# Case B's fast setting keeps its gas step (its Courant number).
+#------------------------------------------------------------------------------
+for c in baseCaseA verificationCaseB; do
+    cp -r "$PNEUBEND_TUTORIALS/pneumaticBend/$c" .
+    (cd "$c" && ./Allclean > /dev/null 2>&1)
+done
+failures=0
+check() { if eval "$2"; then echo "ok   $1"; else echo "FAIL $1"; failures=$((failures + 1)); fi; }
+
+runSetting()
+{
+    local case=$1 speed=$2 dir=$1.$2
+    rm -rf "$dir"
+    cp -r "$case" "$dir"
+    # (B includes A's controlDict through ../baseCaseA)
+    sed -i "s/^speed .*/speed       $speed;/" "$dir/system/caseSettings"
+    (
+        cd "$dir" || exit 1
+        "$PNEUBEND_DIR/applications/utilities/pneuBendMesh/pneuBendMesh" -density 0.5 > log.pneuBendMesh 2>&1 || exit 1
+        blockMesh > log.blockMesh 2>&1 || exit 1
+        deltaT=$(foamDictionary -expand system/controlDict 2>/dev/null | awk '$1 == "deltaT" {sub(";", "", $2); print $2}')
+        endTime=$("$PNEUBEND_PYTHON" -c "print(repr(20*$deltaT))")
+        # (appended: case B's endTime comes from A's controlDict, included)
+        printf '\nendTime         %s;\n' "$endTime" >> system/controlDict
+        sed -i "s/^injectionStartTime .*/injectionStartTime  0;/" constant/cloudProperties
+        pneuBendFoam > log.pneuBendFoam 2>&1
+    )
+}
+
+expect()
+{
+    local dir=$1 deltaT=$2 timeStep=$3 multiRate=$4 log=$1/log.pneuBendFoam
+    check "$dir: ran to the end" "grep -q '^End' $log"
+    check "$dir: gas step $deltaT s" "(cd $dir && foamDictionary -expand system/controlDict 2>/dev/null) | grep -qE '^deltaT +$deltaT;'"
+    check "$dir: 20 gas steps" "[ \$(grep -c '^Time = ' $log) -eq 20 ]"
+    check "$dir: DEM sub-step $timeStep s" "grep -q 'DEM sub-step $timeStep s' $log"
+    check "$dir: multiRate $multiRate" "(cd $dir && foamDictionary -expand constant/cloudProperties 2>/dev/null) | grep -qE '^multiRate +$multiRate;'"
+    check "$dir: no speed keyword left in the cloud's dictionary" "(cd $dir && foamDictionary -expand constant/cloudProperties 2>/dev/null) | grep -q '^timeStep' && ! (cd $dir && foamDictionary -expand constant/cloudProperties 2>/dev/null) | grep -q '^speed'"
+    check "$dir: particles injected, mass balanced" "grep 'demCloud mass:' $log | tail -1 | awk '{ok = \$4 > 0 && (\$NF + 0)^2 < 1e-24; exit !ok}' FS='[ )(]+'"
+}
+
+runSetting baseCaseA reference
+runSetting baseCaseA fast
+runSetting verificationCaseB fast
+expect baseCaseA.reference 0.0001 1e-06 off
+expect baseCaseA.fast 0.0002 4e-06 on
+expect verificationCaseB.fast 5e-05 2.5e-06 on
+check "baseCaseA.fast: particles in free flight (multi-rate)" "grep -q 'in free flight' baseCaseA.fast/log.pneuBendFoam"
+for d in baseCaseA.reference baseCaseA.fast verificationCaseB.fast; do
+    grep -m1 "DEM sub-step [0-9]" "$d/log.pneuBendFoam" | sed "s/^/     $d: /"
+    grep "demCloud mass:" "$d/log.pneuBendFoam" | tail -1 | sed "s/^/     $d: /"
+done
+[ "$failures" -eq 0 ] && echo PASS || { echo "$failures failed"; exit 1; }
