@@ -222,3 +222,94 @@ TEST(MultiRate, NothingFreeWhenOffOrNearContact)
     early->step(subStep);
     EXPECT_THROW(early->endOuterStep(), std::logic_error);
 }
+
+// The sub-steps visit only the active (sub-stepped) particles: in an outer step the free
+// ones are absent from the pair list and have no wall candidates, the external force
+// functor skips them in the inner sub-steps (and sees all of them in the last one), and
+// their state does not change during the sub-steps. After endOuterStep the next step's
+// neighbour list holds every pair again (the brute-force set within r_i + r_j + skin).
+TEST(MultiRate, FreeParticlesAreNotVisitedInTheSubSteps)
+{
+    const std::vector<ParticleInit> cloud = randomCloud(150, 10.0, 5);
+    auto dem = makeSystem(true, true, cloud);
+    bool innerSubStep = false;
+    std::set<ParticleId> forcedInInnerSubSteps, forcedInLastSubStep;
+    dem->setExternalForceFunctor([&](const ParticleStore& p, std::size_t i, double) {
+        (innerSubStep ? forcedInInnerSubSteps : forcedInLastSubStep).insert(p.id[i]);
+        return dragOn(p, i);
+    });
+    for (std::size_t k = 0; k < 20; ++k) dem->step(subStep);  // some contacts and histories
+
+    dem->beginOuterStep(subStep, subSteps);
+    const ParticleStore& p = dem->particles();
+    std::map<ParticleId, std::pair<Vec3, Vec3>> freeStart;  // position, velocity
+    for (std::size_t i = 0; i < p.ownedCount(); ++i) {
+        if (p.freeFlight[i]) freeStart[p.id[i]] = {p.position[i], p.velocity[i]};
+    }
+    ASSERT_GT(freeStart.size(), p.ownedCount() / 5);
+    for (std::size_t k = 0; k < subSteps; ++k) {
+        innerSubStep = k + 1 < subSteps;
+        dem->step(subStep);
+        for (const ParticlePair& pair : dem->neighbourList().pairs()) {
+            ASSERT_EQ(freeStart.count(p.id[pair.first]) + freeStart.count(p.id[pair.second]), 0u)
+                << "sub-step " << k << ": a pair with a free particle is listed";
+        }
+        for (const auto& [id, start] : freeStart) {
+            const std::size_t i = static_cast<std::size_t>(p.indexOf(id));
+            ASSERT_EQ(p.position[i], start.first) << "sub-step " << k << ": free particle " << id << " moved";
+            ASSERT_EQ(p.velocity[i], start.second);
+            ASSERT_EQ(dem->wallContactCount()[i], 0u);
+            ASSERT_EQ(p.contactForce[i], Vec3::Zero());
+        }
+    }
+    dem->endOuterStep();
+    for (const auto& [id, start] : freeStart) {
+        EXPECT_EQ(forcedInInnerSubSteps.count(id), 0u) << "free particle " << id << " visited by the functor";
+        EXPECT_EQ(forcedInLastSubStep.count(id), 1u) << "free particle " << id << " lacks its end force";
+    }
+
+    // The next step rebuilds the full list
+    innerSubStep = false;
+    dem->step(subStep);
+    std::set<std::pair<ParticleId, ParticleId>> listed, expected;
+    for (const ParticlePair& pair : dem->neighbourList().pairs()) {
+        listed.insert(std::minmax(p.id[pair.first], p.id[pair.second]));
+    }
+    const std::vector<Vec3> reference(p.referencePosition.begin(), p.referencePosition.begin() + p.ownedCount());
+    const std::vector<double> radii(p.radius.begin(), p.radius.begin() + p.ownedCount());
+    for (const auto& [i, j] : NeighbourList::bruteForcePairs(reference, radii, dem->settings().skin)) {
+        expected.insert(std::minmax(p.id[i], p.id[j]));
+    }
+    EXPECT_EQ(listed, expected);
+}
+
+// Multi-rate stepping off: the run reproduces the code before the sub-steps looped over an
+// index list of the active particles (commit 502012a): sums of |x|, |v|, |w| over a colliding
+// cloud in a box after 2000 steps and the contact work, computed by that code and stored as
+// hexadecimal floats (bit-identical with x86-64 GCC -O3). The run is chaotic (round-off grows
+// through the collisions), so another compiler or floating-point contraction may need new
+// reference values; a logic change (a particle or a pair skipped) moves them by far more
+// than the tolerance (1e-12 relative).
+TEST(MultiRate, OffIsBitIdenticalToTheFullRangeLoops)
+{
+    auto dem = makeSystem(false, true, randomCloud(150, 10.0, 3));
+    for (std::size_t k = 0; k < 2000; ++k) dem->step(subStep);
+    const ParticleStore& p = dem->particles();
+    Vec3 position = Vec3::Zero(), velocity = Vec3::Zero(), spin = Vec3::Zero();
+    for (std::size_t i = 0; i < p.ownedCount(); ++i) {
+        position += p.position[i].cwiseAbs();
+        velocity += p.velocity[i].cwiseAbs();
+        spin += p.angularVelocity[i].cwiseAbs();
+    }
+    const Vec3 referencePosition(0x1.89f97303d5cdfp+0, 0x1.8f42145808a56p+0, 0x1.621847a029706p+0);
+    const Vec3 referenceVelocity(0x1.a84cff9e389bep+8, 0x1.92e307569ae09p+8, 0x1.a7d7e81b848f3p+8);
+    const Vec3 referenceSpin(0x1.5fe5a892a2056p+17, 0x1.817865d25bbd9p+17, 0x1.7a2c4cb4e5d91p+17);
+    const double referenceWork = -0x1.d34fc7849c6c8p-5;
+    for (int axis = 0; axis < 3; ++axis) {
+        EXPECT_NEAR(position[axis], referencePosition[axis], 1e-12 * referencePosition[axis]) << "axis " << axis;
+        EXPECT_NEAR(velocity[axis], referenceVelocity[axis], 1e-12 * referenceVelocity[axis]) << "axis " << axis;
+        EXPECT_NEAR(spin[axis], referenceSpin[axis], 1e-12 * referenceSpin[axis]) << "axis " << axis;
+    }
+    EXPECT_NEAR(dem->contactWork(), referenceWork, 1e-12 * std::abs(referenceWork));
+    EXPECT_EQ(p.ownedCount(), 150u);
+}

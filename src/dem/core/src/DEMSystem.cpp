@@ -96,6 +96,7 @@ ParticleId DEMSystem::addParticleInternal(const ParticleInit& init, bool duringS
     account_.injectedCount += 1;
     account_.injectedMass += particles_.mass[index];
     largestRadius_ = std::max(largestRadius_, init.radius);
+    if (multiRateActive_ && !activeListStale_) activeParticles_.push_back(static_cast<std::uint32_t>(index));
     if (canAppend && neighbours_.addParticle(particles_, index)) {
         if (walls_.hasSearchGrid()) {
             walls_.candidateFacets(particles_.referencePosition[index], init.radius + settings_.skin, wallCandidates_);
@@ -119,11 +120,12 @@ std::vector<ParticleId> DEMSystem::addParticles(const std::vector<ParticleInit>&
 void DEMSystem::setExternalForceFunctor(ExternalForceFunctor functor)
 {
     externalForce_ = [this, f = std::move(functor)](ParticleStore& particles, double time) {
-        const std::size_t n = particles.ownedCount();
-        const std::uint8_t* skip = externalForceSkips();
-        for (std::size_t i = 0; i < n; ++i) {
-            if (!(skip && skip[i])) particles.externalForce[i] = f(particles, i, time);
+        if (externalForceSkips()) {  // inner sub-step: the free particles need none
+            for (const std::uint32_t i : activeParticles_) particles.externalForce[i] = f(particles, i, time);
+            return;
         }
+        const std::size_t n = particles.ownedCount();
+        for (std::size_t i = 0; i < n; ++i) particles.externalForce[i] = f(particles, i, time);
     };
 }
 
@@ -215,6 +217,7 @@ void DEMSystem::spatialSort()
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&key](std::size_t a, std::size_t b) { return key[a] < key[b]; });
     particles_.permuteOwned(order);
+    activeListStale_ = true;
 }
 
 void DEMSystem::rebuildNeighbours(bool fromReferencePositions, std::size_t appendedCount)
@@ -234,21 +237,43 @@ void DEMSystem::rebuildNeighbours(bool fromReferencePositions, std::size_t appen
     // last build; bin the others and append these in order to reproduce its lists.)
     const std::size_t n = particles_.ownedCount();
     const std::size_t binned = n - std::min(appendedCount, n);
-    neighbours_.build(particles_, appendedCount ? std::vector<PairHistory>{} : pendingHistories_,
-                      appendedCount ? binned : particles_.size());
-    wallCandidateStart_.assign(binned + 1, 0);
-    wallCandidates_.clear();
     auto addWallCandidates = [this](std::size_t i) {
         if (walls_.hasSearchGrid()) {
             walls_.candidateFacets(particles_.referencePosition[i], particles_.radius[i] + settings_.skin,
                                    wallCandidates_);
         }
     };
-    for (std::size_t i = 0; i < binned; ++i) {
-        wallCandidateStart_[i] = static_cast<std::uint32_t>(wallCandidates_.size());
-        addWallCandidates(i);
+    wallCandidateStart_.assign(binned + 1, 0);
+    wallCandidates_.clear();
+    neighboursAmongActive_ = multiRateActive_ && appendedCount == 0;
+    if (neighboursAmongActive_) {
+        // Sub-steps of a multi-rate outer step: pairs and wall candidates of the active
+        // particles only. Nothing is lost: a free particle i was, at the outer step's start,
+        // farther than r_i + r_j + s_i + s_j from every other particle j and farther than
+        // r_i + s_i from every wall facet, where s is the classifier's bound on the distance
+        // a particle travels within the outer step (FreeFlight.hpp: its own path bound
+        // without contact, 2 v_max T with one). So no pair with a free member and no wall
+        // contact of a free particle forms before the outer step ends: the same guarantee
+        // by which the pair and wall loops skipped free particles before. Every pair of
+        // active particles (and ghosts) is found, as the cells hold all of them. The lists
+        // lack the free particles, so endOuterStep asks for a full rebuild.
+        const std::vector<std::uint32_t>& active = activeParticles();
+        neighbours_.buildAmong(particles_, active, pendingHistories_);
+        std::size_t row = 0;  // CSR rows: a free particle owns an empty row
+        for (const std::uint32_t i : active) {
+            while (row <= i) wallCandidateStart_[row++] = static_cast<std::uint32_t>(wallCandidates_.size());
+            addWallCandidates(i);
+        }
+        while (row <= binned) wallCandidateStart_[row++] = static_cast<std::uint32_t>(wallCandidates_.size());
+    } else {
+        neighbours_.build(particles_, appendedCount ? std::vector<PairHistory>{} : pendingHistories_,
+                          appendedCount ? binned : particles_.size());
+        for (std::size_t i = 0; i < binned; ++i) {
+            wallCandidateStart_[i] = static_cast<std::uint32_t>(wallCandidates_.size());
+            addWallCandidates(i);
+        }
+        wallCandidateStart_[binned] = static_cast<std::uint32_t>(wallCandidates_.size());
     }
-    wallCandidateStart_[binned] = static_cast<std::uint32_t>(wallCandidates_.size());
     for (std::size_t i = binned; i < n; ++i) {
         neighbours_.addParticle(particles_, i);
         addWallCandidates(i);
@@ -262,11 +287,22 @@ void DEMSystem::rebuildNeighbours(bool fromReferencePositions, std::size_t appen
 
 void DEMSystem::kick(double halfStep)
 {
-    const std::size_t n = particles_.ownedCount();
+    if (multiRateActive_) {
+        activeParticles();
+        kickOver<true>(halfStep);
+    } else {
+        kickOver<false>(halfStep);
+    }
+}
+
+template <bool activeOnly>
+void DEMSystem::kickOver(double halfStep)
+{
     const Vec3 gravityKick = halfStep * settings_.gravity;
     double contactWork = 0.0, externalWork = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (isFree(i)) continue;
+    const std::size_t count = subSteppedCount<activeOnly>();
+    for (std::size_t k = 0; k < count; ++k) {
+        const std::size_t i = subStepped<activeOnly>(k);
         const Vec3& external = particles_.externalForce[i];
         const Vec3 oldVelocity = particles_.velocity[i];
         particles_.velocity[i] +=
@@ -300,10 +336,20 @@ void DEMSystem::kick(double halfStep)
 
 double DEMSystem::drift(double dt)
 {
-    const std::size_t n = particles_.ownedCount();
+    if (multiRateActive_) {
+        activeParticles();
+        return driftOver<true>(dt);
+    }
+    return driftOver<false>(dt);
+}
+
+template <bool activeOnly>
+double DEMSystem::driftOver(double dt)
+{
     double maxDisplacementSquared = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (isFree(i)) continue;
+    const std::size_t count = subSteppedCount<activeOnly>();
+    for (std::size_t k = 0; k < count; ++k) {
+        const std::size_t i = subStepped<activeOnly>(k);
         particles_.position[i] += dt * particles_.velocity[i];
         maxDisplacementSquared =
             std::max(maxDisplacementSquared, (particles_.position[i] - particles_.referencePosition[i]).squaredNorm());
@@ -333,27 +379,55 @@ void DEMSystem::removeParticle(std::size_t index, int outlet, const std::string&
     }
     removed_.push_back(record);
     particles_.removeOwned(index);
+    activeListStale_ = true;
     needsRebuild_ = true;
+}
+
+void DEMSystem::removeIfLeft(std::size_t index, bool checkBox)
+{
+    const Vec3& x = particles_.position[index];
+    int leftThrough = -1;
+    for (std::size_t o = 0; o < outlets_.size(); ++o) {
+        if (outlets_[o].hasLeft(x)) {
+            leftThrough = static_cast<int>(o);
+            break;
+        }
+    }
+    if (leftThrough >= 0) {
+        removeParticle(index, leftThrough, "outlet " + outlets_[static_cast<std::size_t>(leftThrough)].name());
+    } else if (checkBox && !((x.array() >= wallBoxLower_.array()).all() && (x.array() <= wallBoxUpper_.array()).all())) {
+        removeParticle(index, -1, "left wall bounding box");
+    }
 }
 
 void DEMSystem::removeLeavers()
 {
+    // Backwards: a removal moves the last owned particle into the freed index, one already
+    // checked (or, in an outer step, a free one: endOuterStep checks those)
     const bool checkBox = walls_.hasSearchGrid();
-    for (std::size_t i = particles_.ownedCount(); i-- > 0;) {
-        const Vec3& x = particles_.position[i];
-        int leftThrough = -1;
-        for (std::size_t o = 0; o < outlets_.size(); ++o) {
-            if (outlets_[o].hasLeft(x)) {
-                leftThrough = static_cast<int>(o);
-                break;
-            }
-        }
-        if (leftThrough >= 0) {
-            removeParticle(i, leftThrough, "outlet " + outlets_[static_cast<std::size_t>(leftThrough)].name());
-        } else if (checkBox && !((x.array() >= wallBoxLower_.array()).all() && (x.array() <= wallBoxUpper_.array()).all())) {
-            removeParticle(i, -1, "left wall bounding box");
-        }
+    if (multiRateActive_) {
+        const std::vector<std::uint32_t>& active = activeParticles();  // not refreshed while removing
+        for (std::size_t k = active.size(); k-- > 0;) removeIfLeft(active[k], checkBox);
+        return;
     }
+    for (std::size_t i = particles_.ownedCount(); i-- > 0;) removeIfLeft(i, checkBox);
+}
+
+const std::vector<std::uint32_t>& DEMSystem::activeParticles()
+{
+    if (activeListStale_) {
+        const std::size_t n = particles_.ownedCount();
+        activeParticles_.clear();
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!particles_.freeFlight[i]) activeParticles_.push_back(static_cast<std::uint32_t>(i));
+        }
+        // Indexed by particle but not moved with the particles: zero (a free particle has no
+        // wall contact), computeForces fills in the active ones
+        wallContactCount_.assign(n, 0);
+        wallNormalForce_.assign(n, 0.0);
+        activeListStale_ = false;
+    }
+    return activeParticles_;
 }
 
 void DEMSystem::injectParticles(double dt)
@@ -367,14 +441,16 @@ void DEMSystem::injectParticles(double dt)
         // Particles that could touch a new particle: near the injection plane and region.
         const InjectionRegion& region = injector.region();
         const double reach = injector.sizes().maxRadius() + maxParticleRadius();
+        // (In a multi-rate outer step the free particles are clear of the injection zone by
+        // construction, FreeFlight.hpp, and are not visited.)
         nearInjectorBuffer_.clear();
-        for (std::size_t i = 0; i < particles_.ownedCount(); ++i) {
+        forEachSubStepped([&](std::size_t i) {
             const Vec3 offset = particles_.position[i] - region.centre();
             const double normalDistance = offset.dot(region.normal());
-            if (std::abs(normalDistance) > 2.0 * reach) continue;
-            if ((offset - normalDistance * region.normal()).norm() > region.outerRadius() + reach) continue;
+            if (std::abs(normalDistance) > 2.0 * reach) return;
+            if ((offset - normalDistance * region.normal()).norm() > region.outerRadius() + reach) return;
             nearInjectorBuffer_.push_back(i);
-        }
+        });
         createdBuffer_.clear();
         const std::size_t firstNew = 0;
         auto isFree = [&](const Vec3& centre, double radius) {
@@ -499,17 +575,17 @@ void DEMSystem::beginOuterStep(double dt, std::size_t subSteps)
     // The free particles' opening half kick and drift over the whole outer step
     // (velocity Verlet with step T: drag relaxes over ~1 s, so its O(T^3) error is tiny)
     const double halfStep = 0.5 * outerStep;
-    const double halfSkin = 0.5 * settings_.skin;
     for (std::size_t i = 0; i < n; ++i) {
         if (!particles_.freeFlight[i]) continue;
         const Vec3& external = particles_.externalForce[i];
         particles_.velocity[i] += (halfStep * particles_.inverseMass[i]) * external + halfStep * settings_.gravity;
         particles_.externalImpulse[i] += halfStep * external;
         particles_.position[i] += outerStep * particles_.velocity[i];
-        if ((particles_.position[i] - particles_.referencePosition[i]).squaredNorm() > halfSkin * halfSkin) {
-            needsRebuild_ = true;
-        }
     }
+    // The sub-steps visit only the active particles: their index list, and pair and wall
+    // lists without the free particles (rebuilt in the first sub-step, rebuildNeighbours)
+    activeListStale_ = true;
+    needsRebuild_ = true;
     multiRateActive_ = true;
     outerSubStep_ = 0;
     outerSubSteps_ = subSteps;
@@ -527,15 +603,23 @@ void DEMSystem::endOuterStep()
     // Closing half kick with the external force of the last sub-step (at the end position)
     const double halfStep = 0.5 * outerStep_;
     const std::size_t n = particles_.ownedCount();
+    freeParticles_.clear();
     for (std::size_t i = 0; i < n; ++i) {
         if (!particles_.freeFlight[i]) continue;
         const Vec3& external = particles_.externalForce[i];
         particles_.velocity[i] += (halfStep * particles_.inverseMass[i]) * external + halfStep * settings_.gravity;
         particles_.externalImpulse[i] += halfStep * external;
         particles_.freeFlight[i] = 0;
+        freeParticles_.push_back(static_cast<std::uint32_t>(i));
     }
     profile_.freeParticleSteps += freeFlightCount_ * outerSubSteps_;
     multiRateActive_ = false;
+    activeListStale_ = true;
+    // The sub-steps checked only the active particles for outlets and the wall box
+    const bool checkBox = walls_.hasSearchGrid();
+    for (std::size_t k = freeParticles_.size(); k-- > 0;) removeIfLeft(freeParticles_[k], checkBox);
+    // The pair and wall lists lack the free particles: the next step rebuilds them
+    if (neighboursAmongActive_) needsRebuild_ = true;
 }
 
 void DEMSystem::advance(double dt, std::size_t subSteps)
@@ -559,13 +643,32 @@ void DEMSystem::run(double dt, std::size_t steps)
 
 void DEMSystem::computeForces(double tangentialIncrementTime, bool record)
 {
-    const std::size_t n = particles_.size();
-    std::fill(particles_.contactForce.begin(), particles_.contactForce.end(), Vec3::Zero());
-    std::fill(particles_.contactTorque.begin(), particles_.contactTorque.end(), Vec3::Zero());
-    std::fill(particles_.rollingTorqueMagnitude.begin(), particles_.rollingTorqueMagnitude.end(), 0.0);
-    wallContactCount_.assign(particles_.ownedCount(), 0);
-    wallNormalForce_.assign(particles_.ownedCount(), 0.0);
-    (void)n;
+    if (multiRateActive_) {
+        // Only the active particles (and the ghosts) are zeroed: a free particle has no
+        // contact, so its sums are zero already (they were when it was classified free)
+        const std::size_t owned = particles_.ownedCount();
+        const std::vector<std::uint32_t>& active = activeParticles();
+        wallContactCount_.resize(owned, 0);
+        wallNormalForce_.resize(owned, 0.0);
+        for (const std::uint32_t i : active) {
+            particles_.contactForce[i].setZero();
+            particles_.contactTorque[i].setZero();
+            particles_.rollingTorqueMagnitude[i] = 0.0;
+            wallContactCount_[i] = 0;
+            wallNormalForce_[i] = 0.0;
+        }
+        for (std::size_t g = owned; g < particles_.size(); ++g) {
+            particles_.contactForce[g].setZero();
+            particles_.contactTorque[g].setZero();
+            particles_.rollingTorqueMagnitude[g] = 0.0;
+        }
+    } else {
+        std::fill(particles_.contactForce.begin(), particles_.contactForce.end(), Vec3::Zero());
+        std::fill(particles_.contactTorque.begin(), particles_.contactTorque.end(), Vec3::Zero());
+        std::fill(particles_.rollingTorqueMagnitude.begin(), particles_.rollingTorqueMagnitude.end(), 0.0);
+        wallContactCount_.assign(particles_.ownedCount(), 0);
+        wallNormalForce_.assign(particles_.ownedCount(), 0.0);
+    }
     elasticEnergy_ = 0.0;
     maxOverlapRatio_ = 0.0;
     const bool cdt = settings_.contactModel.rolling == RollingModel::constantDirectionalTorque;
@@ -608,7 +711,6 @@ void DEMSystem::pairForces(double tangentialIncrementTime)
     for (ParticlePair& pair : neighbours_.pairs()) {
         const std::size_t i = pair.first;
         const std::size_t j = pair.second;
-        if (isFree(i) || isFree(j)) continue;  // cannot touch within the outer step
         const Vec3 separation = x[i] - x[j];
         const double distanceSquared = separation.squaredNorm();
         const double radiusSum = r[i] + r[j];
@@ -699,12 +801,23 @@ struct WallCluster {
 template <RollingModel rolling, bool record>
 void DEMSystem::wallForces(double tangentialIncrementTime)
 {
+    if (multiRateActive_) {
+        activeParticles();
+        wallForcesOver<rolling, record, true>(tangentialIncrementTime);
+    } else {
+        wallForcesOver<rolling, record, false>(tangentialIncrementTime);
+    }
+}
+
+template <RollingModel rolling, bool record, bool activeOnly>
+void DEMSystem::wallForcesOver(double tangentialIncrementTime)
+{
     if (wallCandidates_.empty()) {
         // No particle near a wall: clear stale wall histories cheaply.
-        for (std::size_t i = 0; i < particles_.ownedCount(); ++i) {
+        forEachSubStepped([this](std::size_t i) {
             WallContactSlot* slots = particles_.wallSlots(i);
             for (int k = 0; k < maxWallContactsPerParticle; ++k) slots[k].active = false;
-        }
+        });
         return;
     }
     if constexpr (record) {
@@ -712,13 +825,13 @@ void DEMSystem::wallForces(double tangentialIncrementTime)
     }
     const bool clip = settings_.contactModel.clipNormalForce;
     const double cosMerge = cosWallMergeAngle_;
-    const std::size_t n = particles_.ownedCount();
     double elastic = 0.0;
     double maxRatio = maxOverlapRatio_;
     WallCandidate candidates[maxWallCandidatesPerParticle];
     WallCluster clusters[maxWallContactsPerParticle];
-    for (std::size_t i = 0; i < n; ++i) {
-        if (isFree(i)) continue;  // clear of every wall over the outer step
+    const std::size_t count = subSteppedCount<activeOnly>();
+    for (std::size_t s = 0; s < count; ++s) {
+        const std::size_t i = subStepped<activeOnly>(s);
         WallContactSlot* slots = particles_.wallSlots(i);
         const std::uint32_t begin = wallCandidateStart_[i];
         const std::uint32_t end = wallCandidateStart_[i + 1];

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace pneuBend {
 namespace dem {
@@ -50,32 +51,46 @@ void NeighbourList::build(const ParticleStore& particles)
 void NeighbourList::build(const ParticleStore& particles, const std::vector<PairHistory>& histories,
                           std::size_t binnedCount)
 {
-    buildPairs(particles, std::min(binnedCount, particles.size()));
+    const std::size_t count = std::min(binnedCount, particles.size());
+    binned_.resize(count);
+    std::iota(binned_.begin(), binned_.end(), 0u);
+    buildPairs(particles, count);
     applyHistories(particles, histories);
     ++buildCount_;
 }
 
-void NeighbourList::buildPairs(const ParticleStore& particles, std::size_t binnedCount)
+void NeighbourList::buildAmong(const ParticleStore& particles, const std::vector<std::uint32_t>& owners,
+                               const std::vector<PairHistory>& histories)
+{
+    // The listed owned particles (ascending), then the ghosts (indices above all owned ones)
+    binned_.assign(owners.begin(), owners.end());
+    for (std::size_t g = particles.ownedCount(); g < particles.size(); ++g) {
+        binned_.push_back(static_cast<std::uint32_t>(g));
+    }
+    buildPairs(particles, particles.size());
+    applyHistories(particles, histories);
+    ++buildCount_;
+}
+
+void NeighbourList::buildPairs(const ParticleStore& particles, std::size_t indexCount)
 {
     // Reset the cells used by the previous build (kept for addParticle()).
-    for (std::size_t k = 0; k < builtParticleCount_ && k < cellOfParticle_.size(); ++k) {
-        const std::size_t cell = static_cast<std::size_t>(cellOfParticle_[k]);
-        if (cell < cellHead_.size()) cellHead_[cell] = -1;
-    }
+    for (std::int64_t cell : usedCells_) cellHead_[static_cast<std::size_t>(cell)] = -1;
+    usedCells_.clear();
     builtParticleCount_ = 0;
     addedSinceBuild_.clear();
-    const std::size_t n = binnedCount;
+    const std::size_t n = indexCount;
     pairs_.clear();
     firstPairOfParticle_.assign(n + 1, 0);
-    cellOfParticle_.resize(n);
-    if (n == 0) {
+    cellOfParticle_.assign(n, -1);
+    if (binned_.empty()) {
         return;
     }
     const std::vector<Vec3>& x = particles.referencePosition;
-    Vec3 lower = x[0];
-    Vec3 upper = x[0];
+    Vec3 lower = x[binned_.front()];
+    Vec3 upper = lower;
     double maxRadius = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t i : binned_) {
         lower = lower.cwiseMin(x[i]);
         upper = upper.cwiseMax(x[i]);
         maxRadius = std::max(maxRadius, particles.radius[i]);
@@ -105,17 +120,22 @@ void NeighbourList::buildPairs(const ParticleStore& particles, std::size_t binne
         return std::min(std::max<std::int64_t>(c, 0), cells - 1);
     };
     // Insert in reverse so that each cell's list runs in increasing particle index.
-    for (std::size_t k = n; k-- > 0;) {
+    for (std::size_t b = binned_.size(); b-- > 0;) {
+        const std::size_t k = binned_[b];
         const std::int64_t cx = cellCoordinate(x[k].x(), lower.x(), nx);
         const std::int64_t cy = cellCoordinate(x[k].y(), lower.y(), ny);
         const std::int64_t cz = cellCoordinate(x[k].z(), lower.z(), nz);
         const std::int64_t cell = (cz * ny + cy) * nx + cx;
         cellOfParticle_[k] = cell;
+        if (cellHead_[static_cast<std::size_t>(cell)] < 0) usedCells_.push_back(cell);
         nextInCell_[k] = cellHead_[static_cast<std::size_t>(cell)];
         cellHead_[static_cast<std::size_t>(cell)] = static_cast<std::int64_t>(k);
     }
-    for (std::size_t i = 0; i < n; ++i) {
-        firstPairOfParticle_[i] = pairs_.size();
+    // CSR rows: a particle that is not binned owns an empty row
+    std::size_t row = 0;
+    for (const std::uint32_t owner : binned_) {
+        const std::size_t i = owner;
+        while (row <= i) firstPairOfParticle_[row++] = pairs_.size();
         const std::int64_t cell = cellOfParticle_[i];
         const std::int64_t cx = cell % nx;
         const std::int64_t cy = (cell / nx) % ny;
@@ -145,7 +165,7 @@ void NeighbourList::buildPairs(const ParticleStore& particles, std::size_t binne
             }
         }
     }
-    firstPairOfParticle_[n] = pairs_.size();
+    while (row <= n) firstPairOfParticle_[row++] = pairs_.size();
     gridLower_ = lower;
     cellsX_ = nx;
     cellsY_ = ny;

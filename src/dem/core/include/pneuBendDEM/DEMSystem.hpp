@@ -34,6 +34,10 @@
 //   8. second half kick as in 1; remove flagged particles (lost)
 // The contact forces use the half-step velocities (standard for velocity-dependent
 // damping in DEM Verlet schemes).
+// In a multi-rate outer step (beginOuterStep/endOuterStep) every loop of the step runs over
+// the index list of the active particles (forEachSubStepped), the pair and wall lists are
+// rebuilt in the first sub-step without the free particles, and rebuilt in full after
+// endOuterStep; without multi-rate stepping the loops run over [0, ownedCount()) as before.
 
 #include "pneuBendDEM/ContactModel.hpp"
 #include "pneuBendDEM/ContactStatistics.hpp"
@@ -166,6 +170,7 @@ public:
     void advance(double dt, std::size_t subSteps);
     /// During an outer step's inner sub-steps: flags (per particle index) of the particles
     /// whose external force is NOT needed now; nullptr when every particle needs it.
+    /// (setExternalForceFunctor's loop then runs over the active particles only.)
     const std::uint8_t* externalForceSkips() const
     {
         return multiRateActive_ && outerSubStep_ + 1 < outerSubSteps_ ? particles_.freeFlight.data() : nullptr;
@@ -222,19 +227,46 @@ private:
     void rebuildNeighbours(bool fromReferencePositions, std::size_t appendedCount = 0);
     void spatialSort();
     void kick(double halfStep);
+    template <bool activeOnly>
+    void kickOver(double halfStep);
     double drift(double dt);
+    template <bool activeOnly>
+    double driftOver(double dt);
     void removeLeavers();
+    void removeIfLeft(std::size_t index, bool checkBox);
+    /// During a multi-rate outer step: the sub-stepped owned particles (ascending indices),
+    /// collected again from particles_.freeFlight after the indices changed.
+    const std::vector<std::uint32_t>& activeParticles();
+    /// The particles that take the sub-steps, k-th of subSteppedCount: [0, ownedCount()), or
+    /// with activeOnly (a multi-rate outer step; activeParticles() called) the active list.
+    /// The hot loops are instantiated for both: no per-particle branch.
+    template <bool activeOnly>
+    std::size_t subSteppedCount() const { return activeOnly ? activeParticles_.size() : particles_.ownedCount(); }
+    template <bool activeOnly>
+    std::size_t subStepped(std::size_t k) const { return activeOnly ? activeParticles_[k] : k; }
+    /// body(i) for every particle that takes the sub-steps (for the loops off the hot path).
+    template <typename Body>
+    void forEachSubStepped(Body&& body)
+    {
+        if (multiRateActive_) {
+            for (const std::uint32_t i : activeParticles()) body(static_cast<std::size_t>(i));
+        } else {
+            const std::size_t n = particles_.ownedCount();
+            for (std::size_t i = 0; i < n; ++i) body(i);
+        }
+    }
     void removeParticle(std::size_t index, int outlet, const std::string& reason);
     void injectParticles(double dt);
     ParticleId addParticleInternal(const ParticleInit& init, bool duringStep);
     void computeForces(double tangentialIncrementTime, bool record);
     void evaluateExternalForces();
     void ensureForces();
-    bool isFree(std::size_t index) const { return multiRateActive_ && particles_.freeFlight[index]; }
     template <RollingModel rolling, bool record>
     void pairForces(double tangentialIncrementTime);
     template <RollingModel rolling, bool record>
     void wallForces(double tangentialIncrementTime);
+    template <RollingModel rolling, bool record, bool activeOnly>
+    void wallForcesOver(double tangentialIncrementTime);
     int classify(const ContactPointInfo& info) const;
     double maxParticleRadius() const;
 
@@ -290,6 +322,10 @@ private:
     std::size_t outerSubSteps_ = 0;
     double outerStep_ = 0.0;
     std::size_t freeFlightCount_ = 0;
+    std::vector<std::uint32_t> activeParticles_;  // the sub-stepped particles of the outer step
+    bool activeListStale_ = true;                 // indices changed since activeParticles_ was collected
+    bool neighboursAmongActive_ = false;          // the pair and wall lists hold the active particles only
+    std::vector<std::uint32_t> freeParticles_;    // endOuterStep: the free ones, for the leaver check
     double elasticEnergy_ = 0.0;
     double maxOverlapRatio_ = 0.0;
     double cosWallMergeAngle_ = 0.0;

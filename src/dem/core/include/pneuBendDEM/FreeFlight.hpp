@@ -21,6 +21,14 @@
 //    (new particles appear within 2 r of the plane).
 // The wall search uses a copy of the walls whose search grid DEMSystem builds with the
 // reach r_max + skin + maxReach; a particle outside the grid box is never free.
+//
+// The sub-steps never visit a free particle: beginOuterStep collects the indices of the
+// active (sub-stepped) particles once (again after removals or a spatial sort), and the kick,
+// drift, force zeroing, wall loop, injection overlap test and the core's external force
+// functor loop over that list; the sub-steps' neighbour list bins and pairs the active
+// particles only (the clearance above rules out a pair with a free member within T), and
+// their leaver check covers the active ones (endOuterStep checks the free ones). The
+// classification itself (this class) still bins every particle in its own cell grid.
 
 #include "pneuBendDEM/ParticleStore.hpp"
 #include "pneuBendDEM/Types.hpp"

@@ -48,6 +48,12 @@ public:
     /// appended with addParticle() in index order, and applyHistories() called.
     void build(const ParticleStore& particles, const std::vector<PairHistory>& histories,
                std::size_t binnedCount = static_cast<std::size_t>(-1));
+    /// Rebuilds from referencePosition with only the owned particles `owners` (ascending
+    /// indices) and the ghosts binned: the pairs among them, nothing for the other owned
+    /// particles (their CSR rows are empty). For the sub-steps of a multi-rate outer step,
+    /// where the unlisted (free) particles provably touch nothing (DEMSystem.cpp).
+    void buildAmong(const ParticleStore& particles, const std::vector<std::uint32_t>& owners,
+                    const std::vector<PairHistory>& histories);
     /// Sets the contact history of listed pairs from id-keyed histories.
     void applyHistories(const ParticleStore& particles, const std::vector<PairHistory>& histories);
     /// Particles appended with addParticle() since the last build.
@@ -75,13 +81,16 @@ public:
         const std::vector<Vec3>& positions, const std::vector<double>& radii, double extra);
 
 private:
-    void buildPairs(const ParticleStore& particles, std::size_t binnedCount);
+    /// Bins binned_ (ascending indices below indexCount) and lists their pairs.
+    void buildPairs(const ParticleStore& particles, std::size_t indexCount);
 
     double skin_;
     double cellSize_ = 0.0;
     Vec3 gridLower_ = Vec3::Zero();
     std::int64_t cellsX_ = 0, cellsY_ = 0, cellsZ_ = 0;
-    std::size_t builtParticleCount_ = 0;          // particles binned at the last build
+    std::size_t builtParticleCount_ = 0;          // index range [0, count) of the last build
+    std::vector<std::uint32_t> binned_;           // particles binned at the last build (ascending)
+    std::vector<std::int64_t> usedCells_;         // cells holding particles since the last build
     double builtMaxRadius_ = 0.0;                 // largest radius at the last build
     std::vector<std::size_t> addedSinceBuild_;    // appended later (not in the cells)
     std::uint64_t buildCount_ = 0;
