@@ -1,6 +1,6 @@
 // Gas stability guards, after CourantNo.H each time step:
-// - PISO mode (one outer corrector) is stable only below a Courant number of
-//   about 1: above it a warning with the safe time step, once;
+// - PISO mode (one outer corrector) above a Courant number of 1: a warning
+//   with the time step for Co 1 and what the stability map found, once;
 // - a Courant number past maxCourantDivergence means the gas has diverged or
 //   is about to: stop with the diagnosis instead of writing garbage.  Default
 //   15: the stability map (benchmarks/stabilityMap/results/gasCourant.txt)
@@ -27,9 +27,12 @@ if (CoNum > 1 && pimple.nCorrPIMPLE() == 1)
         WarningInFunction
             << "Maximum Courant number " << CoNum << " > 1 at t = "
             << runTime.timeName() << " s with nOuterCorrectors 1 (PISO"
-            << " mode), which is not stable there: use deltaT < "
-            << runTime.deltaTValue()/CoNum << " s or nOuterCorrectors >= 2"
-            << endl;
+            << " mode).  The stability map (gas alone, developed flow:"
+            << " benchmarks/stabilityMap/results/gasCourant.txt) has it"
+            << " stable to Co 19, with a pressure-drop error of 1 % from"
+            << " Co 4-7 for any number of outer correctors; a transient or"
+            << " a finer cell can fail earlier: use deltaT < "
+            << runTime.deltaTValue()/CoNum << " s for Co 1" << endl;
         courantWarned = true;
     }
 }
