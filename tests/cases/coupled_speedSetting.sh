@@ -12,7 +12,7 @@
 #------------------------------------------------------------------------------
 for c in baseCaseA verificationCaseB; do
     cp -r "$PNEUBEND_TUTORIALS/pneumaticBend/$c" .
-    (cd "$c" && ./Allclean > /dev/null 2>&1)
+    (cd "$c" && ./Allclean > /dev/null 2>&1) || true
 done
 failures=0
 check() { if eval "$2"; then echo "ok   $1"; else echo "FAIL $1"; failures=$((failures + 1)); fi; }
@@ -49,9 +49,10 @@ expect()
     check "$dir: particles injected, mass balanced" "grep 'demCloud mass:' $log | tail -1 | awk '{ok = \$4 > 0 && (\$NF + 0)^2 < 1e-24; exit !ok}' FS='[ )(]+'"
 }
 
-runSetting baseCaseA reference
-runSetting baseCaseA fast
-runSetting verificationCaseB fast
+# (runCaseTest runs this under bash -e: a failed run is reported by the checks)
+runSetting baseCaseA reference || true
+runSetting baseCaseA fast || true
+runSetting verificationCaseB fast || true
 expect baseCaseA.reference 0.0001 1e-06 off
 expect baseCaseA.fast 0.0002 4e-06 on
 expect verificationCaseB.fast 5e-05 2.5e-06 on
