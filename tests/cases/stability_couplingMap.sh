@@ -25,11 +25,8 @@ cat log.coupling
 
 "$PNEUBEND_PYTHON" - <<'PYEOF'
 import math, os, sys
-ok = True
-def check(cond, text):
-    global ok
-    print(('ok   ' if cond else 'FAIL ') + text)
-    ok = ok and bool(cond)
+sys.path.insert(0, os.path.join(os.environ['PNEUBEND_DIR'], 'tests', 'cases'))
+from caseChecks import check, passed
 results = 'work/short/results'
 rows = [l.split() for l in open(results + '/dragSource.txt') if l.startswith('gasStep')]
 check(len(rows) == 6, 'dragSource: 6 runs (3 gas steps x explicit/semiImplicit), found %d' % len(rows))
@@ -58,5 +55,5 @@ errors = [l.split() for l in open(results + '/voidFree.txt') if l.startswith('er
 check(len(errors) == 2 and all(math.isfinite(float(e[3])) for e in errors), 'voidFree: 2 error rows')
 for png in ('dragSource.png', 'voidFree.png'):
     check(os.path.getsize(os.path.join(results, png)) > 10000, png + ' written')
-sys.exit(0 if ok else 1)
+sys.exit(0 if passed() else 1)
 PYEOF

@@ -20,11 +20,8 @@ after=$(ls -l --time-style=+%s.%N "$results" 2>/dev/null | md5sum)
 
 BEFORE=$before AFTER=$after "$PNEUBEND_PYTHON" - <<'PYEOF'
 import math, os, sys
-ok = True
-def check(cond, text):
-    global ok
-    print(('ok   ' if cond else 'FAIL ') + text)
-    ok = ok and bool(cond)
+sys.path.insert(0, os.path.join(os.environ['PNEUBEND_DIR'], 'tests', 'cases'))
+from caseChecks import check, passed
 
 txt = 'short/results/gasCourant_short.txt'
 lines = open(txt).read().split('\n')
@@ -66,6 +63,6 @@ check(any(l.startswith('boundary 1 ') for l in lines) and any(l.startswith('accu
 png = open('short/results/gasCourant_short.png', 'rb').read()
 check(png[:8] == b'\x89PNG\r\n\x1a\n' and len(png) > 10000, 'figure PNG written (%d bytes)' % len(png))
 check(os.environ['BEFORE'] == os.environ['AFTER'], '-short left benchmarks/stabilityMap/results/ alone')
-print('PASS' if ok else 'FAIL')
-sys.exit(0 if ok else 1)
+print('PASS' if passed() else 'FAIL')
+sys.exit(0 if passed() else 1)
 PYEOF
