@@ -132,8 +132,9 @@ pneuBendPlot . . -o overlay > log.overlay 2>&1 && [ -s overlay/holdUp.png ] \
     || { cat log.overlay; exit 1; }
 echo "ok   pneuBendPlot overlays two cases"
 if command -v pvbatch > /dev/null && command -v xvfb-run > /dev/null; then
-    xvfb-run -a pvbatch "$(command -v pneuBendSnapshot)" -o snapshot.png . > log.snapshot 2>&1 \
-        || { tail log.snapshot; exit 1; }
+    # (-n: a display number of its own; concurrent xvfb-run -a can pick the same one)
+    xvfb-run -a -n $((100 + $$ % 800)) pvbatch "$(command -v pneuBendSnapshot)" -o snapshot.png . \
+        > log.snapshot 2>&1 || { tail log.snapshot; exit 1; }
     [ -s snapshot.png ] || { echo "FAIL no snapshot.png"; exit 1; }
     echo "ok   pneuBendSnapshot wrote snapshot.png"
 else

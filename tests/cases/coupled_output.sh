@@ -53,7 +53,7 @@ while not it.IsDoneWithTraversal():
 print('pvpythonPoints', n)
 print('pvpythonFields', ' '.join(sorted(names)))
 PYEOF
-    timeout 300 xvfb-run -a pvpython pvcount.py > log.pvpython 2>&1 || { tail log.pvpython; exit 1; }
+    timeout 300 xvfb-run -a -n $((100 + $$ % 800)) pvpython pvcount.py > log.pvpython 2>&1 || { tail log.pvpython; exit 1; }
     nPV=$(awk '/^pvpythonPoints/{print $2}' log.pvpython)
     echo "$format: ParaView reads $nPV particles, fields: $(grep pvpythonFields log.pvpython | cut -d' ' -f2-)"
     [ "$nPV" = "$n" ] || { echo "FAIL: ParaView count $nPV != $n"; exit 1; }
