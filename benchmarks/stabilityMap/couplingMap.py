@@ -200,33 +200,31 @@ def studyDragSource(results, work, short):
                          raw['steps'], raw['wall']))
             print('  %-12s %s = %-8g %-12s N = %.3f  G = %.4f (analytic %.4f)  %s / guard: %s'
                   % (series, name, value, drag, N, G, Gth, outcome(raw), guarded), flush=True)
+    # the boundary of each series and method: the smallest N at which G > 1
+    summary = []
+    for series in sorted(set(r[0] for r in rows)):
+        for drag in ('explicit', 'semiImplicit'):
+            sel = sorted((r for r in rows if r[0] == series and r[3] == drag), key=lambda r: r[4])
+            stable = [r[4] for r in sel if not (r[7] > 1 or r[10] not in ('stable', 'warned'))]
+            failed = [r[4] for r in sel if r[7] > 1 or r[10] not in ('stable', 'warned')]
+            summary.append('boundary %s %s largestStableN %s smallestFailedN %s'
+                           % (series, drag, '%.4g' % max(stable) if stable else '-',
+                              '%.4g' % min(failed) if failed else '-'))
     path = os.path.join(results, 'dragSource.txt')
-    with open(path + '.tmp', 'w') as f:
-        f.write(header('dragSource', [
-            'periodic fixed bed, shear perturbation eps = 1e-2 of the mean gas velocity U, %d gas steps' % steps,
-            'N: coupling number of the first step (solver log); s: the drag law\'s slip stiffness;',
-            'D = nu dt 4/h^2 sin^2(pi/ny): the implicit viscosity\'s damping of the mode per step',
-            'G: measured amplification of the perturbation per gas step (fit over `used` steps);',
-            'G_analytic: explicit |1 - N|/(1 + D), semiImplicit |1 + N/s - N|/(1 + N/s + D)',
-            '  (explicit: stable for N < 2 + D; the guard refuses N > 2)',
-            'raw: explicitCouplingLimit 1e6 (the method); guard: the solver at its default (limit 2)',
-            'outcome: stable | warned (N > 1, the guard\'s warning) | refused (the guard stopped the run',
-            '  with its diagnosis) | diverged(caught) (the gas Courant guard stopped it) | stopped (another',
-            '  FatalError) | crashed (no diagnosis)',
-            'failure: G > 1 (the perturbation grows)']))
-        f.write('# series parameter value drag N s D G G_analytic used raw guard steps wall[s]\n')
-        for r in rows:
-            f.write('%s %s %.6g %s %.6g %.6g %.6g %.6g %.6g %d %s %s %d %.2f\n' % r)
-        # the boundary of each series and method: the smallest N at which G > 1
-        for series in sorted(set(r[0] for r in rows)):
-            for drag in ('explicit', 'semiImplicit'):
-                sel = sorted((r for r in rows if r[0] == series and r[3] == drag), key=lambda r: r[4])
-                stable = [r[4] for r in sel if not (r[7] > 1 or r[10] not in ('stable', 'warned'))]
-                failed = [r[4] for r in sel if r[7] > 1 or r[10] not in ('stable', 'warned')]
-                f.write('boundary %s %s largestStableN %s smallestFailedN %s\n'
-                        % (series, drag, '%.4g' % max(stable) if stable else '-',
-                           '%.4g' % min(failed) if failed else '-'))
-    os.replace(path + '.tmp', path)
+    writeTable(path, 'dragSource', [
+        'periodic fixed bed, shear perturbation eps = 1e-2 of the mean gas velocity U, %d gas steps' % steps,
+        'N: coupling number of the first step (solver log); s: the drag law\'s slip stiffness;',
+        'D = nu dt 4/h^2 sin^2(pi/ny): the implicit viscosity\'s damping of the mode per step',
+        'G: measured amplification of the perturbation per gas step (fit over `used` steps);',
+        'G_analytic: explicit |1 - N|/(1 + D), semiImplicit |1 + N/s - N|/(1 + N/s + D)',
+        '  (explicit: stable for N < 2 + D; the guard refuses N > 2)',
+        'raw: explicitCouplingLimit 1e6 (the method); guard: the solver at its default (limit 2)',
+        'outcome: stable | warned (N > 1, the guard\'s warning) | refused (the guard stopped the run',
+        '  with its diagnosis) | diverged(caught) (the gas Courant guard stopped it) | stopped (another',
+        '  FatalError) | crashed (no diagnosis)',
+        'failure: G > 1 (the perturbation grows)'],
+               'series parameter value drag N s D G G_analytic used raw guard steps wall[s]',
+               '%s %s %.6g %s %.6g %.6g %.6g %.6g %.6g %d %s %s %d %.2f', rows, summary)
     return path
 
 
@@ -264,31 +262,29 @@ def studyVoidFree(results, work, short):
             print('  spacing %-4g alpha_p %.4f %-12s drag %.5g N/m^3 (analytic %.5g)  %s%s'
                   % (spacing, fraction, coupling, drag, analytic, outcome(r),
                      ', warned' if warned else ''), flush=True)
+    byS = {}
+    for r in rows:
+        byS.setdefault(r[0], {})[r[2]] = r
+    summary = []
+    first = None
+    for spacing in sorted(byS, reverse=True):
+        v = byS[spacing]
+        if 'voidFree' in v and 'voidFraction' in v:
+            err = v['voidFree'][3] / v['voidFraction'][3] - 1
+            summary.append('error %.6g %.6g %.6g %s' % (spacing, v['voidFree'][1], err, v['voidFree'][6]))
+            if first is None and abs(err) > 0.1:
+                first = v['voidFree'][1]
+    summary.append('boundary voidFree error10pct alpha_p %s' % ('%.4g' % first if first else '-'))
     path = os.path.join(results, 'voidFree.txt')
-    with open(path + '.tmp', 'w') as f:
-        f.write(header('voidFree', [
-            'periodic fixed bed of d = 2 mm spheres, one per cubic cell of edge spacing*d, frozen;',
-            'superficial gas velocity Us = 1 m/s: voidFraction holds the interstitial mean Us/alphac, voidFree Us',
-            'drag: the drag on the particles per bed volume [N/m^3] (the solver\'s momentum balance, last step);',
-            'analytic: plug flow, voidFraction n f_DiFelice(alphac, Us/alphac), voidFree n f_single(Us)',
-            'error: voidFree against voidFraction (the voidage voidFree neglects); failure |error| > 10 %;',
-            'warned: the solver\'s voidFreeSolidsFractionLimit warning (default 0.03)']))
-        f.write('# spacing/d alpha_p coupling drag[N/m^3] analytic[N/m^3] outcome warned wall[s]\n')
-        for r in rows:
-            f.write('%.6g %.6g %s %.6g %.6g %s %s %.2f\n' % r)
-        byS = {}
-        for r in rows:
-            byS.setdefault(r[0], {})[r[2]] = r
-        first = None
-        for spacing in sorted(byS, reverse=True):
-            v = byS[spacing]
-            if 'voidFree' in v and 'voidFraction' in v:
-                err = v['voidFree'][3] / v['voidFraction'][3] - 1
-                f.write('error %.6g %.6g %.6g %s\n' % (spacing, v['voidFree'][1], err, v['voidFree'][6]))
-                if first is None and abs(err) > 0.1:
-                    first = v['voidFree'][1]
-        f.write('boundary voidFree error10pct alpha_p %s\n' % ('%.4g' % first if first else '-'))
-    os.replace(path + '.tmp', path)
+    writeTable(path, 'voidFree', [
+        'periodic fixed bed of d = 2 mm spheres, one per cubic cell of edge spacing*d, frozen;',
+        'superficial gas velocity Us = 1 m/s: voidFraction holds the interstitial mean Us/alphac, voidFree Us',
+        'drag: the drag on the particles per bed volume [N/m^3] (the solver\'s momentum balance, last step);',
+        'analytic: plug flow, voidFraction n f_DiFelice(alphac, Us/alphac), voidFree n f_single(Us)',
+        'error: voidFree against voidFraction (the voidage voidFree neglects); failure |error| > 10 %;',
+        'warned: the solver\'s voidFreeSolidsFractionLimit warning (default 0.03)'],
+               'spacing/d alpha_p coupling drag[N/m^3] analytic[N/m^3] outcome warned wall[s]',
+               '%.6g %.6g %s %.6g %.6g %s %s %.2f', rows, summary)
     return path
 
 
@@ -398,6 +394,19 @@ def plotVoidFree(results):
     axes[1].set_xlabel('solids volume fraction alpha_p')
     fig.tight_layout()
     fig.savefig(os.path.join(results, 'voidFree.png'), dpi=110)
+
+
+def writeTable(path, study, notes, columns, rowFormat, rows, summary):
+    """A study's table: the header (machine, notes), the column names, one
+    line per run (rowFormat % row) and the summary lines; written whole."""
+    with open(path + '.tmp', 'w') as f:
+        f.write(header(study, notes))
+        f.write('# %s\n' % columns)
+        for r in rows:
+            f.write(rowFormat % r + '\n')
+        for line in summary:
+            f.write(line + '\n')
+    os.replace(path + '.tmp', path)
 
 
 def header(study, lines):

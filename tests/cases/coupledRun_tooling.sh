@@ -21,12 +21,9 @@ cd benchmarks/coupledRun
     || { cat log.log; exit 1; }
 
 "$PNEUBEND_PYTHON" - <<'PYEOF'
-import math, re, sys
-ok = True
-def check(cond, text):
-    global ok
-    print(('ok   ' if cond else 'FAIL ') + text)
-    ok = ok and bool(cond)
+import math, re, sys, os
+sys.path.insert(0, os.path.join(os.environ['PNEUBEND_DIR'], 'tests', 'cases'))
+from caseChecks import check, passed
 
 def tables(path):
     """{section title: rows (header first)} of a markdown file"""
@@ -114,6 +111,6 @@ for png in ('coupledRun_short_breakdown.png', 'coupledRun_short_scaling.png',
             'coupledRun_shortLog_breakdown.png'):
     data = open('results/' + png, 'rb').read()
     check(data[:8] == b'\x89PNG\r\n\x1a\n' and len(data) > 10000, '%s written (%d bytes)' % (png, len(data)))
-print('PASS' if ok else 'FAIL')
-sys.exit(0 if ok else 1)
+print('PASS' if passed() else 'FAIL')
+sys.exit(0 if passed() else 1)
 PYEOF

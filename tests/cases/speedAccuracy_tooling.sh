@@ -23,11 +23,8 @@ echo "run -short: $(grep -c ' done (' log.run) runs done"
 
 "$PNEUBEND_PYTHON" - <<'PYEOF'
 import math, os, re, sys
-ok = True
-def check(cond, text):
-    global ok
-    print(('ok   ' if cond else 'FAIL ') + text)
-    ok = ok and bool(cond)
+sys.path.insert(0, os.path.join(os.environ['PNEUBEND_DIR'], 'tests', 'cases'))
+from caseChecks import check, passed
 
 variants = [l.split()[0] for l in open('variants')
             if l.strip() and not l.startswith('#') and l.split()[1] == 'yes']
@@ -72,6 +69,6 @@ check(re.search(r'^timeStep\s+4e-06;', cloud, re.M) is not None, 'demStep2x runs
 resume = open('log.resume').read()
 check(resume.count(' was done') == len(variants) + 2 and ' done (' not in resume,
       '-resume: every run kept (%d), table rewritten' % resume.count(' was done'))
-print('PASS' if ok else 'FAIL')
-sys.exit(0 if ok else 1)
+print('PASS' if passed() else 'FAIL')
+sys.exit(0 if passed() else 1)
 PYEOF
