@@ -132,9 +132,15 @@ pneuBendPlot . . -o overlay > log.overlay 2>&1 && [ -s overlay/holdUp.png ] \
     || { cat log.overlay; exit 1; }
 echo "ok   pneuBendPlot overlays two cases"
 if command -v pvbatch > /dev/null && command -v xvfb-run > /dev/null; then
-    # (-n: a display number of its own; concurrent xvfb-run -a can pick the same one)
-    xvfb-run -a -n $((100 + $$ % 800)) pvbatch "$(command -v pneuBendSnapshot)" -o snapshot.png . \
-        > log.snapshot 2>&1 || { tail log.snapshot; exit 1; }
+    # (-n: a display number of its own; concurrent xvfb-run -a can pick the same one.
+    # Under load the virtual display's GLX context occasionally fails to open and
+    # pvbatch aborts in vtkXOpenGLRenderWindow::CreateAWindow: up to 3 attempts)
+    for attempt in 1 2 3; do
+        xvfb-run -a -n $((100 + ($$ + 97*attempt) % 800)) pvbatch "$(command -v pneuBendSnapshot)" \
+            -o snapshot.png . > log.snapshot 2>&1 && break
+        echo "     pneuBendSnapshot attempt $attempt failed: $(grep -m1 -E 'FATL|Error' log.snapshot | cut -c1-100)"
+        [ "$attempt" = 3 ] && { tail log.snapshot; exit 1; }
+    done
     [ -s snapshot.png ] || { echo "FAIL no snapshot.png"; exit 1; }
     echo "ok   pneuBendSnapshot wrote snapshot.png"
 else
