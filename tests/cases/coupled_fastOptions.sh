@@ -14,6 +14,10 @@
 # 1e-4 relative and mean position to 1e-6 m (the held gas velocity moves by
 # at most 10 sub-steps x 1e-6 s x 12 m/s = 0.12 mm, a 2 % change across a
 # cell; the free flight's error is ~1e-9 m per gas step, see MultiRateTest).
+# The cellPoint tetrahedron search (cellPointTetSearch, the particle's last
+# tetrahedron tried first) is checked against interpolationCellPoint's own
+# search at every interpolation of the reference run (debug switch
+# demCloud): the same gas velocity to the last bit.
 #------------------------------------------------------------------------------
 . "$PNEUBEND_DIR/tests/cases/coupled_functions"
 coupledCase 0.02 0.02
@@ -34,6 +38,15 @@ for variant in reference interval10 multiRate; do
     cp -r 0.02/lagrangian result.$variant/
     cp postProcessing/pressureDrop/0/pressureDrop.dat result.$variant/
 done
+
+# The reference again, every interpolation compared with OpenFOAM's search
+cp constant/cloudProperties.orig constant/cloudProperties
+echo "interpolationInterval 1; multiRate off;" >> constant/cloudProperties
+cp system/controlDict system/controlDict.orig
+echo "DebugSwitches { demCloud 1; }" >> system/controlDict
+rm -rf 0.02 postProcessing
+pneuBendFoam > log.tetCheck 2>&1 || { tail -30 log.tetCheck; exit 1; }
+cp system/controlDict.orig system/controlDict
 
 "$PNEUBEND_PYTHON" - <<'PYEOF'
 import re, sys
@@ -84,5 +97,10 @@ freeLog = open('log.multiRate').read()
 m = re.search(r'\((\S+) particle-steps at the DEM sub-step, (\S+) of them in free flight\)', freeLog)
 share = float(m.group(2)) / float(m.group(1))
 check(share > 0.3, 'multiRate: %.0f %% of the particle-steps in free flight' % (100 * share))
+m = re.search(r'tetrahedron search checked against interpolationCellPoint: (\d+) interpolations, largest difference (\S+) m/s',
+              open('log.tetCheck').read())
+check(m is not None and int(m.group(1)) > 1000 and float(m.group(2)) == 0,
+      'cellPoint tetrahedron search: %s interpolations, largest difference from interpolationCellPoint %s m/s (must be 0)'
+      % (m.group(1), m.group(2)) if m else 'cellPoint tetrahedron search: no check line in log.tetCheck')
 sys.exit(0 if ok else 1)
 PYEOF

@@ -270,6 +270,10 @@ void Foam::demCloud::construct(const vector& g)
     alphac_.setSize(mesh_.nCells(), 1.0);
     cellDragCoefficient_.setSize(mesh_.nCells(), 0.0);
     interpolation_ = interpolationTypeNames.get("interpolation", dict);
+    if (interpolation_ == interpolationType::cellPoint)
+    {
+        tetSearch_.reset(new cellPointTetSearch(mesh_));
+    }
     timeStep_ = readScalarInRange(dict, "timeStep", 0, 1);
     injectionStartTime_ =
         readScalarInRange(dict, "injectionStartTime", 0, GREAT, true);
@@ -866,15 +870,31 @@ void Foam::demCloud::computeDrag()
         }
 
         vector& Ug = gasVelocityOfId_[id];
-        if (refreshed_[i])
+        if (refreshed_[i] && interpolation_ == interpolationType::cell)
         {
+            Ug = U_[celli];
+        }
+        else if (refreshed_[i])
+        {
+            // cellPoint: the particle's tetrahedron (its last one tried
+            // first) and the weights of the cell and its three points
             const point position(x[3*i], x[3*i + 1], x[3*i + 2]);
-            Ug =
-            (
-                interpolation_ == interpolationType::cell
-              ? U_[celli]
-              : interpolator_->interpolate(position, celli)
-            );
+            if (tetOfId_.size() < cellOfId_.size())
+            {
+                tetOfId_.resize(cellOfId_.size(), -1);
+            }
+            barycentric weights;
+            label& tetI = tetOfId_[id];
+            tetI = tetSearch_->find(position, celli, tetI, weights);
+            Ug = interpolator_->interpolate(weights, tetSearch_->tet(tetI));
+            if (debug)
+            {
+                const vector UgFoam =
+                    interpolator_->interpolate(position, celli);
+                tetSearchMaxDifference_ =
+                    max(tetSearchMaxDifference_, mag(Ug - UgFoam));
+                ++tetSearchChecks_;
+            }
         }
         const double u[3] = {Ug.x(), Ug.y(), Ug.z()};
         double Re = 0;
@@ -1708,8 +1728,15 @@ void Foam::demCloud::writeSummary() const
         << injectionSearches_ << " searches and " << injectionWalks_
         << " walks for new particles, "
         << globalSearches_ << " global searches after a failed walk, "
-        << outsideKept_ << " positions outside every cell" << nl
-        << "    total drag impulse on particles " << totalParticleImpulse_
+        << outsideKept_ << " positions outside every cell" << nl;
+    if (debug && tetSearch_)
+    {
+        Info<< "    cellPoint tetrahedron search checked against"
+            << " interpolationCellPoint: " << tetSearchChecks_
+            << " interpolations, largest difference "
+            << tetSearchMaxDifference_ << " m/s" << nl;
+    }
+    Info<< "    total drag impulse on particles " << totalParticleImpulse_
         << " N s; largest relative momentum-balance error "
         << maxBalanceError_ << nl << endl;
     writeProfile();

@@ -256,6 +256,7 @@ SourceFiles
 #include "IOdictionary.H"
 #include "Enum.H"
 #include "interpolationCellPoint.H"
+#include "cellPointTetSearch.H"
 #include "modelSelection.H"
 
 #include <memory>
@@ -366,6 +367,17 @@ private:
 
         //- Gas velocity interpolation during evolve()
         std::unique_ptr<interpolationCellPoint<vector>> interpolator_;
+
+        //- cellPoint interpolation: the cells' tetrahedra, and the
+        //  tetrahedron of each particle at its last interpolation, by id
+        //  (-1: none), tried first at the next
+        std::unique_ptr<cellPointTetSearch> tetSearch_;
+        std::vector<label> tetOfId_;
+
+        //- Debug switch demCloud: interpolations compared with OpenFOAM's
+        //  own cellPoint search, and the largest difference [m/s]
+        label tetSearchChecks_ = 0;
+        scalar tetSearchMaxDifference_ = 0;
 
         // Step results and counters
 
