@@ -885,7 +885,10 @@ void Foam::demCloud::computeDrag()
             }
             barycentric weights;
             label& tetI = tetOfId_[id];
-            tetI = tetSearch_->find(position, celli, tetI, weights);
+            const label hint = tetI;
+            tetI = tetSearch_->find(position, celli, hint, weights);
+            ++tetSearches_;
+            tetHintHits_ += (tetI == hint);
             Ug = interpolator_->interpolate(weights, tetSearch_->tet(tetI));
             if (debug)
             {
@@ -1729,6 +1732,13 @@ void Foam::demCloud::writeSummary() const
         << " walks for new particles, "
         << globalSearches_ << " global searches after a failed walk, "
         << outsideKept_ << " positions outside every cell" << nl;
+    if (tetSearch_)
+    {
+        Info<< "    cellPoint interpolation: " << tetSearches_
+            << " tetrahedron searches, "
+            << 100*scalar(tetHintHits_)/max(scalar(tetSearches_), 1)
+            << " % in the particle's last tetrahedron" << nl;
+    }
     if (debug && tetSearch_)
     {
         Info<< "    cellPoint tetrahedron search checked against"

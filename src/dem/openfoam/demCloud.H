@@ -259,6 +259,7 @@ SourceFiles
 #include "cellPointTetSearch.H"
 #include "modelSelection.H"
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -373,6 +374,8 @@ private:
         //  (-1: none), tried first at the next
         std::unique_ptr<cellPointTetSearch> tetSearch_;
         std::vector<label> tetOfId_;
+        std::uint64_t tetSearches_ = 0;
+        std::uint64_t tetHintHits_ = 0;
 
         //- Debug switch demCloud: interpolations compared with OpenFOAM's
         //  own cellPoint search, and the largest difference [m/s]
