@@ -130,10 +130,13 @@ int main(int argc, char *argv[])
 
         // The particle cloud advances here, once per gas step and outside
         // the PIMPLE loop (DEM sub-steps against the gas field of the last
-        // step), and fills particleMomentumSource.
+        // step), and fills particleMomentumSource.  concurrentDEM: the DEM
+        // advances over this step on its own thread while the gas is solved
+        // (finishEvolve below), and the gas step takes the source of the
+        // DEM step that ran beside the last gas step.
         if (demCloudPtr.valid())
         {
-            demCloudPtr->evolve();
+            demCloudPtr->startEvolve();
             demCloudPtr->setMomentumSource(particleMomentumSource);
         }
         #include "bodyForceFlux.H"
@@ -165,6 +168,10 @@ int main(int argc, char *argv[])
                 laminarTransport.correct();
                 turbulence->correct();
             }
+        }
+        if (demCloudPtr.valid())
+        {
+            demCloudPtr->finishEvolve();
         }
 
         if (semiImplicitDrag)

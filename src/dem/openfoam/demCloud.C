@@ -22,6 +22,9 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include "treeDataCell.H"
+#include "indexedOctree.H"
+
 #include <sstream>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -198,6 +201,7 @@ Foam::demCloud::demCloud
     solverOutputTime_(0),
     runStartClock_(wallClock())
 {
+    gasU_ = &U_;
     if (Pstream::parRun())
     {
         FatalErrorInFunction
@@ -219,7 +223,12 @@ Foam::demCloud::demCloud
 
 
 Foam::demCloud::~demCloud()
-{}
+{
+    if (demThread_.joinable())
+    {
+        demThread_.join();
+    }
+}
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -243,7 +252,7 @@ void Foam::demCloud::construct(const vector& g)
             "voidFreeSolidsFractionLimit", "explicitCouplingLimit",
             "particleParticle", "particleWall", "injection", "outlets",
             "wallPatches", "debugCell", "debugSource", "analysis",
-            "particleMotion", "manualInjection"
+            "particleMotion", "manualInjection", "concurrentDEM"
         })
     );
 
@@ -300,6 +309,48 @@ void Foam::demCloud::construct(const vector& g)
             << interpolationInterval_ << " must be >= 1 (DEM sub-steps"
             << " between cell location and gas velocity interpolation;"
             << " 1: every sub-step)" << exit(FatalIOError);
+    }
+
+    // The DEM beside the gas solve on a thread of its own
+    concurrent_ =
+        dict.found("concurrentDEM")
+     && readChoice(dict, "concurrentDEM", wordList({"on", "off"})) == "on";
+    if (concurrent_ && semiImplicit_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'concurrentDEM on' in " << dict.name() << " needs"
+            << " 'dragSource explicit': the semi-implicit source linearises"
+            << " the drag about the gas velocity of its own DEM step, which"
+            << " concurrentDEM's lagged source does not have (allowed with"
+            << " semiImplicit: concurrentDEM off)" << exit(FatalIOError);
+    }
+    if (concurrent_)
+    {
+        Ustart_.reset
+        (
+            new volVectorField
+            (
+                IOobject
+                (
+                    U_.name() + ".demStart",
+                    mesh_.time().timeName(),
+                    mesh_,
+                    IOobject::NO_READ,
+                    IOobject::NO_WRITE,
+                    false
+                ),
+                U_
+            )
+        );
+        // The mesh's demand-driven data the DEM thread reads, built here
+        (void)mesh_.cells();
+        (void)mesh_.faceCentres();
+        (void)mesh_.faceAreas();
+        (void)mesh_.cellCentres();
+        (void)mesh_.cellVolumes();
+        (void)mesh_.V();
+        (void)mesh_.tetBasePtIs();
+        (void)mesh_.cellTree();
     }
 
     // Time offset of a restart (core time = runTime - timeOffset_)
@@ -872,7 +923,7 @@ void Foam::demCloud::computeDrag()
         vector& Ug = gasVelocityOfId_[id];
         if (refreshed_[i] && interpolation_ == interpolationType::cell)
         {
-            Ug = U_[celli];
+            Ug = (*gasU_)[celli];
         }
         else if (refreshed_[i])
         {
@@ -937,10 +988,9 @@ bool Foam::demCloud::present(const fvMesh& mesh)
 }
 
 
-void Foam::demCloud::evolve()
+Foam::label Foam::demCloud::subSteps() const
 {
-    const Time& runTime = mesh_.time();
-    const scalar dtf = runTime.deltaTValue();
+    const scalar dtf = mesh_.time().deltaTValue();
     const label nSub = label(std::round(dtf/timeStep_));
     if (nSub < 1 || mag(nSub*timeStep_ - dtf) > 1e-6*dtf)
     {
@@ -950,15 +1000,48 @@ void Foam::demCloud::evolve()
             << " (deltaT/timeStep = " << dtf/timeStep_ << ")"
             << exit(FatalIOError);
     }
-    const scalar dtSub = dtf/nSub;
-    const double start = wallClock();
+    return nSub;
+}
 
+
+void Foam::demCloud::prepareGasVelocity()
+{
+    const double start = wallClock();
+    stepStart_ = start;
+    if (concurrent_)
+    {
+        // The DEM thread reads a copy of the gas velocity of the step's
+        // start: the gas solve changes U meanwhile
+        *Ustart_ == U_;
+        gasU_ = Ustart_.get();
+    }
+    else
+    {
+        gasU_ = &U_;
+    }
+    // (interpolationCellPoint registers its point field: on this thread)
     if (interpolation_ == interpolationType::cellPoint)
     {
-        interpolator_.reset(new interpolationCellPoint<vector>(U_));
+        interpolator_.reset(new interpolationCellPoint<vector>(*gasU_));
     }
     stepMaxRe_ = 0;
-    sourceTime_ += wallClock() - start;
+    stepLost_.clear();
+    stepWorstCell_ = -1;
+    demError_.clear();
+    const double setup = wallClock() - start;
+    sourceTime_ += setup;
+    setupTime_ += setup;
+}
+
+
+void Foam::demCloud::advanceParticles(const label nSub)
+{
+    // No OpenFOAM output, error, registered field or demand-driven mesh
+    // data here: with concurrentDEM this runs beside the gas solve (the
+    // mesh's demand-driven data are built at construction).  A failure is
+    // kept in demError_ for finishStep().
+    const scalar dtf = mesh_.time().deltaTValue();
+    const scalar dtSub = dtf/nSub;
 
     // Frozen particles: no DEM step; the drag of the fixed particles once
     // per gas step (booked below as f dt_f)
@@ -967,48 +1050,45 @@ void Foam::demCloud::evolve()
         refreshGasVelocity_ = true;
         computeDrag();
     }
-    if (!frozen_)
+    try
     {
-        try
+        if (!frozen_)
         {
             core_->beginOuterStep(dtSub, nSub);
+            stepFreeFlight_ = core_->freeFlightCount();
         }
-        catch (const std::exception& e)
+        for (label k = 0; k < nSub && !frozen_; ++k)
         {
-            FatalErrorInFunction
-                << "DEM step failed at t = " << core_->time() + timeOffset_
-                << " s: " << e.what() << exit(FatalError);
-        }
-        stepFreeFlight_ = core_->freeFlightCount();
-    }
-    for (label k = 0; k < nSub && !frozen_; ++k)
-    {
-        // Fresh gas velocities at the first sub-step of the gas step, every
-        // interpolationInterval sub-steps, and at the last (the cells the
-        // impulses go to)
-        refreshGasVelocity_ =
-            k % interpolationInterval_ == 0 || k == nSub - 1;
-        try
-        {
+            // Fresh gas velocities at the first sub-step of the gas step,
+            // every interpolationInterval sub-steps, and at the last (the
+            // cells the impulses go to)
+            refreshGasVelocity_ =
+                k % interpolationInterval_ == 0 || k == nSub - 1;
             core_->step(dtSub);
         }
-        catch (const std::exception& e)
+        if (!frozen_)
         {
-            FatalErrorInFunction
-                << "DEM step failed at t = " << core_->time() + timeOffset_
-                << " s: " << e.what() << exit(FatalError);
+            core_->endOuterStep();
         }
     }
-    if (!frozen_)
+    catch (const std::exception& e)
     {
-        core_->endOuterStep();
+        std::ostringstream message;
+        message<< "DEM step failed at t = " << core_->time() + timeOffset_
+            << " s: " << e.what();
+        demError_ = message.str();
+        return;
     }
-    interpolator_.reset();
     const double sourceStart = wallClock();
 
-    // Drag impulse of the step into the particles' cells
-    cellImpulse_ = Zero;
-    stepParticleImpulse_ = Zero;
+    // Drag impulse of the step into the particles' cells (into the pending
+    // buffers: with concurrentDEM the gas step beside reads the last ones;
+    // finishStep() swaps them in)
+    vectorField& cellImpulse = pendingCellImpulse_;
+    vector& stepParticleImpulse = pendingParticleImpulse_;
+    cellImpulse.setSize(mesh_.nCells());
+    cellImpulse = Zero;
+    stepParticleImpulse = Zero;
     {
         const std::size_t n = core_->size();
         const std::uint64_t* ids = core_->ids();
@@ -1016,8 +1096,8 @@ void Foam::demCloud::evolve()
         for (std::size_t i = 0; i < n; ++i)
         {
             const vector impulse(J[3*i], J[3*i + 1], J[3*i + 2]);
-            cellImpulse_[cellOfId_[ids[i]]] += impulse;
-            stepParticleImpulse_ += impulse;
+            cellImpulse[cellOfId_[ids[i]]] += impulse;
+            stepParticleImpulse += impulse;
         }
     }
     stepExited_ = 0;
@@ -1027,9 +1107,9 @@ void Foam::demCloud::evolve()
         label& celli = cellOfId_[p.id];
         if (celli >= 0)
         {
-            cellImpulse_[celli] += impulse;
+            cellImpulse[celli] += impulse;
         }
-        stepParticleImpulse_ += impulse;
+        stepParticleImpulse += impulse;
         celli = -1;
         if (p.outlet >= 0)
         {
@@ -1037,11 +1117,12 @@ void Foam::demCloud::evolve()
         }
         else
         {
-            WarningInFunction
-                << "Particle " << label(p.id) << " lost at t = "
-                << runTime.value() << " s, position ("
+            std::ostringstream lost;
+            lost<< "Particle " << p.id << " lost at t = "
+                << mesh_.time().value() << " s, position ("
                 << p.position[0] << ' ' << p.position[1] << ' '
-                << p.position[2] << "): " << p.reason.c_str() << endl;
+                << p.position[2] << "): " << p.reason;
+            stepLost_.push_back(lost.str());
         }
     }
     if (frozen_)
@@ -1052,12 +1133,12 @@ void Foam::demCloud::evolve()
         for (std::size_t i = 0; i < n; ++i)
         {
             const vector impulse(dtf*F[3*i], dtf*F[3*i + 1], dtf*F[3*i + 2]);
-            cellImpulse_[cellOfId_[ids[i]]] += impulse;
-            stepParticleImpulse_ += impulse;
+            cellImpulse[cellOfId_[ids[i]]] += impulse;
+            stepParticleImpulse += impulse;
         }
     }
     core_->resetExternalImpulse();
-    totalParticleImpulse_ += stepParticleImpulse_;
+    totalParticleImpulse_ += stepParticleImpulse;
 
     // Coupling number of each cell, the stiffness of the drag coupling over
     // one gas step (see Description):
@@ -1098,31 +1179,59 @@ void Foam::demCloud::evolve()
             }
         }
         cellDragCoefficient_ = cellCoefficient;
-        const scalarField N
-        (
-            dtf*cellStiffness/(rhoGas_*alphac_*mesh_.V()) + cellResponse
-        );
+        // (plain fields: no registered DimensionedField temporaries)
+        const scalarField& V = mesh_.V().field();
+        scalarField N(mesh_.nCells());
+        forAll(N, celli)
+        {
+            N[celli] =
+                dtf*cellStiffness[celli]/(rhoGas_*alphac_[celli]*V[celli])
+              + cellResponse[celli];
+        }
         const label worst = findMax(N);
         if (worst >= 0)
         {
             stepCouplingNumber_ = N[worst];
             maxCouplingNumber_ = max(maxCouplingNumber_, stepCouplingNumber_);
-            if (!semiImplicit_)
-            {
-                checkExplicitCoupling(worst, stepCouplingNumber_);
-            }
+            stepWorstCell_ = worst;
         }
     }
+    stepSubSteps_ = nSub;
+    const double stepEnd = wallClock();
+    sourceTime_ += stepEnd - sourceStart;
+    stepWallTime_ = stepEnd - stepStart_;
+}
 
+
+void Foam::demCloud::finishStep()
+{
+    const Time& runTime = mesh_.time();
+    const scalar dtf = runTime.deltaTValue();
+    const double finishStart = wallClock();
+    interpolator_.reset();
+    if (!demError_.empty())
+    {
+        FatalErrorInFunction
+            << demError_.c_str() << exit(FatalError);
+    }
+    cellImpulse_.swap(pendingCellImpulse_);
+    stepParticleImpulse_ = pendingParticleImpulse_;
+    for (const std::string& lost : stepLost_)
+    {
+        WarningInFunction << lost.c_str() << endl;
+    }
+    if (stepWorstCell_ >= 0 && !semiImplicit_)
+    {
+        checkExplicitCoupling(stepWorstCell_, stepCouplingNumber_);
+    }
     if (coupling_ == couplingType::voidFraction)
     {
         updateVoidFraction();
     }
+    sourceTime_ += wallClock() - finishStart;
 
-    stepSubSteps_ = nSub;
-    const double stepEnd = wallClock();
-    sourceTime_ += stepEnd - sourceStart;
-    stepWallTime_ = stepEnd - start;
+    const label nSub = stepSubSteps_;
+    stepWallTime_ += wallClock() - finishStart;
     totalWallTime_ += stepWallTime_;
     totalSimulatedTime_ += dtf;
     ++gasSteps_;
@@ -1192,7 +1301,50 @@ void Foam::demCloud::evolve()
         }
         writeProfile();
     }
-    analysisTime_ += wallClock() - analysisStart;
+    const double finishEnd = wallClock();
+    analysisTime_ += finishEnd - analysisStart;
+    stepMainThreadTime_ += finishEnd - finishStart;
+}
+
+
+void Foam::demCloud::evolve()
+{
+    const label nSub = subSteps();
+    prepareGasVelocity();
+    advanceParticles(nSub);
+    finishStep();
+}
+
+
+void Foam::demCloud::startEvolve()
+{
+    // The run's first step on this thread: its source then serves the
+    // first gas step (not a zero source), and the DEM thread takes over
+    if (!concurrent_ || !concurrentStarted_)
+    {
+        evolve();
+        concurrentStarted_ = true;
+        return;
+    }
+    finishEvolve();
+    const label nSub = subSteps();
+    prepareGasVelocity();
+    demThread_ = std::thread([this, nSub]() { this->advanceParticles(nSub); });
+}
+
+
+void Foam::demCloud::finishEvolve()
+{
+    if (!demThread_.joinable())
+    {
+        return;
+    }
+    const double waitStart = wallClock();
+    demThread_.join();
+    const double waited = wallClock() - waitStart;
+    threadWaitTime_ += waited;
+    stepMainThreadTime_ += waited;
+    finishStep();
 }
 
 
@@ -1659,7 +1811,10 @@ void Foam::demCloud::addSolverTimes
     const scalar outputSeconds
 )
 {
-    solverGasTime_ += gasSeconds;
+    // (concurrentDEM: the solver's gas time holds the wait for the DEM
+    // thread and finishStep(), booked on their own)
+    solverGasTime_ += gasSeconds - (concurrent_ ? stepMainThreadTime_ : 0);
+    stepMainThreadTime_ = 0;
     solverOutputTime_ += outputSeconds;
 }
 
@@ -1674,8 +1829,12 @@ void Foam::demCloud::writeProfile() const
       + p.integration + p.injection + p.freeFlight;
     const scalar output = outputTime_ + solverOutputTime_;
     const scalar run = wallClock() - runStartClock_;
-    const scalar other =
-        run - solverGasTime_ - dem - coupling - analysisTime_ - output;
+    // (concurrentDEM: the DEM and the coupling ran on the DEM thread beside
+    // the gas; the main thread's own time is the rest)
+    const scalar other = concurrent_
+      ? run - solverGasTime_ - threadWaitTime_ - setupTime_ - analysisTime_
+      - output
+      : run - solverGasTime_ - dem - coupling - analysisTime_ - output;
 
     auto line = [&](const char* name, const scalar seconds)
     {
@@ -1690,7 +1849,9 @@ void Foam::demCloud::writeProfile() const
     Info<< "demCloud " << cloudName_ << " run profile over "
         << totalSimulatedTime_ << " simulated s (" << gasSteps_
         << " gas steps, " << scalar(p.steps) << " DEM steps): wall time,"
-        << " per simulated second, share" << nl;
+        << " per simulated second, share"
+        << (concurrent_ ? "; concurrentDEM: the DEM and coupling lines ran on"
+            " the DEM thread, beside the gas" : "") << nl;
     line("gas (PIMPLE loop)", solverGasTime_);
     line("DEM: neighbour search", p.neighbourSearch);
     line("DEM: particle-particle contacts", p.pairContacts);
@@ -1703,6 +1864,10 @@ void Foam::demCloud::writeProfile() const
     line("coupling: source assembly", sourceTime_);
     line("analysis, wear and checks", analysisTime_);
     line("output (fields and cloud)", output);
+    if (concurrent_)
+    {
+        line("waiting for the DEM thread", threadWaitTime_);
+    }
     line("other", other);
     line("total", run);
     Info<< "    DEM throughput " << p.particleSteps/max(dem + coupling, VSMALL)

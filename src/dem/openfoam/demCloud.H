@@ -135,7 +135,24 @@ Description
     debugCell (x y z) and debugSource (Sx Sy Sz) in cloudProperties add a
     fixed force density S [N/m^3] in the cell holding that point, to test the
     gas solver's response to a single-cell particle force.
-    (DebugSwitches { demCloud 1; } logs the largest |S| and |U| per step.)
+    (DebugSwitches { demCloud 1; } logs the largest |S| and |U| per step,
+    and compares every cellPoint interpolation with interpolationCellPoint's
+    own tetrahedron search: cellPointTetSearch/cellPointTetSearch.H.)
+
+    concurrentDEM on: the DEM step of a gas step runs on a second thread,
+    beside the gas solve of the same step, against a copy of the gas
+    velocity of the step's start (as without it); the gas step takes the
+    drag source of the DEM step that ran beside the previous gas step (one
+    gas step late; the run's first step, also after a restart, is
+    sequential, so no step goes without a source).  The interphase momentum
+    of every DEM step still balances to round-off, over a step later.  The
+    wall time per gas step is then the larger of the gas and the DEM step
+    instead of their sum (two cores).  The thread shares nothing with the
+    gas while it runs: it writes no output and no registered field (the
+    reports, checks, analysis and wear fields follow on the main thread once
+    it is done), and the mesh's demand-driven data it reads are built at
+    construction.  Runs are deterministic.  Needs dragSource explicit (the
+    semi-implicit source linearises about its own step's gas velocity).
 
     Serial runs only (a parallel run stops with a FatalError).
 
@@ -161,7 +178,9 @@ Usage
                                       // its drag is 10 % low at 0.034)
     explicitCouplingLimit 2;          // optional: dragSource explicit stops
                                       // above this coupling number (default 2)
-                                      // peak local solids fraction
+    concurrentDEM       off;          // optional (default off): on = the DEM
+                                      // step on a second thread, beside the
+                                      // gas solve (see Description)
     skin                0.4e-3;       // optional, Verlet skin [m]
     multiRate           on;           // optional (default off): particles
                                       // that cannot reach a particle, a
@@ -261,6 +280,8 @@ SourceFiles
 
 #include <cstdint>
 #include <memory>
+#include <string>
+#include <thread>
 #include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -368,6 +389,41 @@ private:
 
         //- Gas velocity interpolation during evolve()
         std::unique_ptr<interpolationCellPoint<vector>> interpolator_;
+
+        //- The gas velocity the DEM step reads: U_, or with concurrentDEM
+        //  its copy at the start of the gas step (Ustart_)
+        const volVectorField* gasU_ = nullptr;
+
+        // concurrentDEM: the DEM step on a thread of its own, beside the
+        // gas solve of the same gas step
+
+            bool concurrent_ = false;
+            bool concurrentStarted_ = false;
+
+            //- The DEM step's drag impulse per cell and on the particles,
+            //  swapped into cellImpulse_ and stepParticleImpulse_ by
+            //  finishStep()
+            vectorField pendingCellImpulse_;
+            vector pendingParticleImpulse_ = Zero;
+            std::unique_ptr<volVectorField> Ustart_;
+            std::thread demThread_;
+
+            //- A failure of the DEM step, raised by finishStep()
+            std::string demError_;
+
+            //- Lost particles of the step, reported by finishStep()
+            std::vector<std::string> stepLost_;
+
+            //- Cell of the largest coupling number of the step (-1: none)
+            label stepWorstCell_ = -1;
+
+            //- Wall time of the step's start, and the main thread's
+            //  waits for the DEM thread, its set-up of the gas velocity,
+            //  and its share of the step inside the solver's gas time
+            double stepStart_ = 0;
+            scalar threadWaitTime_ = 0;
+            scalar setupTime_ = 0;
+            scalar stepMainThreadTime_ = 0;
 
         //- cellPoint interpolation: the cells' tetrahedra, and the
         //  tetrahedron of each particle at its last interpolation, by id
@@ -487,6 +543,24 @@ private:
         //- The drag callback of every sub-step
         void computeDrag();
 
+        //- DEM sub-steps of the current gas step (deltaT/timeStep, which
+        //  must be an integer)
+        label subSteps() const;
+
+        //- The gas velocity of the step's start for the DEM step, and the
+        //  cellPoint interpolator on it (on the main thread)
+        void prepareGasVelocity();
+
+        //- The DEM sub-steps of the gas step, the drag impulse per cell and
+        //  the coupling number: no output, no error, no registered field
+        //  (concurrentDEM runs it on the DEM thread)
+        void advanceParticles(const label nSub);
+
+        //- After advanceParticles (on the main thread): its failure or
+        //  lost particles, the coupling and void-fraction checks, the step
+        //  report, the analysis, the wear fields and the state checks
+        void finishStep();
+
         //- dragSource explicit: warn (once) for a coupling number N > 1 in
         //  the worst cell, stop with the diagnosis above
         //  explicitCouplingLimit
@@ -554,6 +628,23 @@ public:
 
         //- Advances the particles over the current gas step (time().deltaT())
         void evolve();
+
+        //- concurrentDEM on: the DEM step on the current gas step
+        bool concurrent() const
+        {
+            return concurrent_;
+        }
+
+        //- concurrentDEM on: starts the particles' advance over the current
+        //  gas step on the DEM thread, against the gas velocity of the
+        //  step's start (a copy); setMomentumSource() then gives the source
+        //  of the last finished DEM step.  Off, and the first step of a
+        //  run: evolve()
+        void startEvolve();
+
+        //- concurrentDEM on: waits for the DEM thread and reports its step
+        //  (nothing if none runs)
+        void finishEvolve();
 
         //- Sets S = particles' drag impulse/(dt V) of the last evolve()
         //  (zero for oneWay/none) and logs the momentum balance
