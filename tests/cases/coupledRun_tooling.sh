@@ -5,11 +5,12 @@
 # its -short mode: its own tiny developed state (coarse base case A to
 # t = 0.03 s), the breakdown window, the gas alone on 1 core and on 2 cores
 # (decomposePar, mpirun -np 2 -parallel, a few gas steps), solids flux x2 and
-# x4, three mesh densities from t = 0; then -log on the breakdown run's log (a
-# check of the tooling, not a result).  Checks: every table has its rows with
-# finite numbers (the coupled 2-core row says it awaits MPI support of the
-# cloud), the shares sum to 100 %, more solids flux gives more particles, more
-# density more cells, the PNGs exist.
+# x4, three mesh densities from t = 0, the coupled run with concurrentDEM on;
+# then -log on the breakdown run's log (a check of the tooling, not a result).
+# Checks: every table has its rows with finite numbers (the coupled 2-core
+# row with the gas decomposed says it awaits MPI support of the cloud), the
+# shares sum to 100 %, more solids flux gives more particles, more density
+# more cells, the PNGs exist.
 #------------------------------------------------------------------------------
 mkdir -p benchmarks
 cp -r "$PNEUBEND_DIR/benchmarks/coupledRun" benchmarks/
@@ -72,15 +73,19 @@ checkBreakdown(t, '-short')
 cores = t.get('Cores', [])
 names = [r[0] for r in cores[1:]]
 check(names == ['gas alone, 1 core', 'gas alone, 2 cores', 'coupled: gas (PIMPLE loop)',
-                'coupled: total', 'coupled, 2 cores'], 'cores rows %s' % names)
+                'coupled: total', 'coupled, 2 cores: concurrentDEM', 'coupled, 2 cores: gas decomposed'],
+      'cores rows %s' % names)
 header = cores[0] if cores else []
-for r in cores[1:4]:
+for r in cores[1:6]:
     cells = dict(zip(header, r))
     check(finite([cells['cells'], cells['wall time per gas step [s]'], cells['per simulated second [s/s]']])
           and float(cells['per simulated second [s/s]']) > 0,
           '%-26s %s s/s' % (r[0], cells['per simulated second [s/s]']))
-check(len(cores) > 5 and 'awaits MPI support of the cloud' in cores[5],
-      'the coupled 2-core row awaits MPI support of the cloud')
+check(len(cores) > 6 and 'awaits MPI support of the cloud' in cores[6],
+      'the coupled 2-core row with the gas decomposed awaits MPI support of the cloud')
+logC = open('work/short/concurrent/log.pneuBendFoam').read()
+check('concurrentDEM: the DEM and coupling lines ran on the DEM thread' in logC and '\nEnd' in logC,
+      'the coupled 2-core run ran the DEM on its thread to its end')
 log2 = open('work/short/gasAlone/log.gas2').read()
 check(re.search(r'^nProcs\s*:\s*2', log2, re.M) is not None and '\nEnd' in log2,
       'the 2-core gas run ran on 2 processes to its end')

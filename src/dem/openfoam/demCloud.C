@@ -18,13 +18,12 @@
 #include "IFstream.H"
 #include "OSspecific.H"
 #include "IOmanip.H"
+#include "treeDataCell.H"
+#include "indexedOctree.H"
 
 #include <chrono>
 #include <cmath>
 #include <fstream>
-#include "treeDataCell.H"
-#include "indexedOctree.H"
-
 #include <sstream>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
