@@ -9,7 +9,8 @@
 # figure (a check of the tooling, not a result).  Checks: one row per short
 # variant with finite numbers; no particles; the PISO warning above Co = 1;
 # the run past the stability limit is caught by the guard's diagnosis
-# ('The gas flow diverged'), no run crashed; the PNG exists; -short writes
+# ('The gas flow diverged'), whose safe gas step is dt/Co of a healthy step
+# (the last at Co <= 1, else the first), no run crashed; the PNG exists; -short writes
 # nothing into benchmarks/stabilityMap/results/.
 #------------------------------------------------------------------------------
 results=$PNEUBEND_DIR/benchmarks/stabilityMap/results
@@ -56,6 +57,16 @@ for n, dt in caught:
     log = open('short/%s/log.pneuBendFoam' % dirs[(n, dt)]).read()
     check('The gas flow diverged at t = ' in log and "'maxCourantDivergence'" in log,
           'n%d dt %g: stopped with the guard\'s diagnosis' % (n, dt))
+    # Its safe gas step comes from a healthy step: the last at Co <= 1, else
+    # the run's first (here every step is above 1: dt/Co of the first)
+    import re
+    cos = [float(x) for x in re.findall(r'^Courant Number mean: \S+ max: (\S+)', log, re.M)]
+    safe = re.search(r'is below (\S+) s, a Courant number of 1', log)
+    healthy = [c for c in cos if c <= 1]
+    expect = dt/(healthy[-1] if healthy else cos[0]) if cos else float('nan')
+    check(safe is not None and abs(float(safe.group(1)) - expect) <= 1e-3*expect,
+          'n%d dt %g: safe gas step %s s = dt/Co of a healthy step (%.4g s; Co %s ... %s)'
+          % (n, dt, safe.group(1) if safe else '?', expect, cos[0] if cos else '?', cos[-1] if cos else '?'))
 check(outcomes[(1, 2.5e-2)] in ('diverging', 'caught'), 'nOuterCorrectors 1 at dt 2.5e-2 s: %s' % outcomes[(1, 2.5e-2)])
 check('crashed' not in outcomes.values(), 'no run crashed without the guard\'s message')
 check(any(l.startswith('boundary 1 ') for l in lines) and any(l.startswith('accuracy 1 0.01 ') for l in lines),

@@ -8,6 +8,17 @@
 //   diverging from Co 20, too slowly for a limit of 100 in PISO mode (runs at
 //   Co 20-54 ended with the pressure drop off by a factor up to 200); the
 //   cases run at about 1.
+// The safe gas step for Co 1 from a healthy step: the last one at Co <= 1,
+// or the run's first (not a step of a divergence already under way)
+if
+(
+    std::isfinite(CoNum) && CoNum <= maxCourantDivergence
+ && (CoNum <= 1 || !courantSafeFromStep)
+)
+{
+    courantSafeDeltaT = runTime.deltaTValue()/max(CoNum, SMALL);
+    courantSafeFromStep = true;
+}
 if (!std::isfinite(CoNum) || CoNum > maxCourantDivergence)
 {
     FatalErrorInFunction
@@ -17,7 +28,8 @@ if (!std::isfinite(CoNum) || CoNum > maxCourantDivergence)
         << pimple.dict().name() << ")." << nl
         << "    Reduce 'deltaT' in system/controlDict (the safe value for"
         << " one outer corrector is below " << courantSafeDeltaT
-        << " s, a Courant number of 1) or raise 'nOuterCorrectors'."
+        << " s, a Courant number of 1 at the last step with Co <= 1 or at"
+        << " the run's first step) or raise 'nOuterCorrectors'."
         << exit(FatalError);
 }
 if (CoNum > 1 && pimple.nCorrPIMPLE() == 1)
@@ -35,8 +47,4 @@ if (CoNum > 1 && pimple.nCorrPIMPLE() == 1)
             << runTime.deltaTValue()/CoNum << " s for Co 1" << endl;
         courantWarned = true;
     }
-}
-else
-{
-    courantSafeDeltaT = runTime.deltaTValue()/max(CoNum, SMALL);
 }

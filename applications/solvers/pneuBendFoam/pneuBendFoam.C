@@ -114,6 +114,7 @@ int main(int argc, char *argv[])
     }
     bool courantWarned = false;
     scalar courantSafeDeltaT = runTime.deltaTValue();
+    bool courantSafeFromStep = false;
 
     Info<< "\nStarting time loop\n" << endl;
 
