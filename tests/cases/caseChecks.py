@@ -25,3 +25,28 @@ def passed():
 def finish():
     """Exit status of the checks: 0 if all passed."""
     sys.exit(0 if not _failed else 1)
+
+
+def vectors(path):
+    """The vectors '(x y z)' of an ASCII field file (e.g. lagrangian/<cloud>/positions, U)."""
+    import re
+    text = open(path).read()
+    return [tuple(float(v) for v in m) for m in re.findall(r'\((\S+) (\S+) (\S+)\)', text)]
+
+
+def meanVector(vs):
+    """Component-wise mean of a list of 3-vectors."""
+    return [sum(v[k] for v in vs) / len(vs) for k in range(3)]
+
+
+def checkCloudBalances(label, log, count):
+    """A coupled run's log: no particle lost, the interphase momentum of every DEM step and the
+    mass (injected = in domain + exited + lost) balanced to round-off."""
+    import re
+    lost = [int(x) for x in re.findall(r' (\d+) lost;', log)]
+    balances = [float(x) for x in re.findall(r'momentum balance: .* relative difference (\S+)', log)]
+    mass = [abs(float(m)) for m in re.findall(r'\(difference (\S+) kg\)', log)]
+    bal = max(balances) if balances else float('nan')
+    return check(bool(lost) and lost[-1] == 0 and bal < 1e-12 and bool(mass) and max(mass) < 1e-15,
+                 '%-11s %d particles, none lost, momentum balance %.1e, mass balance to round-off'
+                 % (label, count, bal))

@@ -51,13 +51,9 @@ for variant in sequential concurrent1 concurrent2 semiImplicit; do
 done
 
 "$PNEUBEND_PYTHON" - <<'PYEOF'
-import re, sys
-sys.path.insert(0, __import__('os').environ['PNEUBEND_DIR'] + '/tests/cases')
-from caseChecks import check, finish
-
-def vectors(path):
-    text = open(path).read()
-    return [tuple(float(v) for v in m) for m in re.findall(r'\((\S+) (\S+) (\S+)\)', text)]
+import os, re, sys
+sys.path.insert(0, os.path.join(os.environ['PNEUBEND_DIR'], 'tests', 'cases'))
+from caseChecks import check, finish, vectors, meanVector, checkCloudBalances
 
 def result(variant):
     base = 'result.%s/lagrangian/demCloud/' % variant
@@ -65,18 +61,10 @@ def result(variant):
     dp = sum(float(r[3]) for r in rows) / len(rows)
     return vectors(base + 'positions'), vectors(base + 'U'), dp, open('log.%s' % variant).read()
 
-def mean(vs):
-    return [sum(v[k] for v in vs) / len(vs) for k in range(3)]
-
 seq = result('sequential')
 for variant in ('sequential', 'concurrent1', 'concurrent2'):
     positions, velocities, dp, log = result(variant)
-    lost = [int(x) for x in re.findall(r' (\d+) lost;', log)]
-    bal = max(float(x) for x in re.findall(r'momentum balance: .* relative difference (\S+)', log))
-    mass = re.findall(r'\(difference (\S+) kg\)', log)
-    check(lost and lost[-1] == 0 and bal < 1e-12 and max(abs(float(m)) for m in mass) < 1e-15,
-          '%-11s %d particles, none lost, momentum balance %.1e, mass balance to round-off'
-          % (variant, len(positions), bal))
+    checkCloudBalances(variant, log, len(positions))
 
 c1, c2 = result('concurrent1'), result('concurrent2')
 check(c1[0] == c2[0] and c1[1] == c2[1] and c1[2] == c2[2],
@@ -89,10 +77,10 @@ check('waiting for the DEM thread' not in seq[3], 'sequential: no DEM thread')
 check(len(c1[0]) == len(seq[0]), 'concurrent particle count %d = sequential %d' % (len(c1[0]), len(seq[0])))
 dpError = abs(c1[2] - seq[2]) / seq[2]
 check(dpError < 1e-3, 'mean pressure drop %.6f Pa, sequential %.6f (relative %.1e < 1e-3)' % (c1[2], seq[2], dpError))
-mu, ms = mean(c1[1]), mean(seq[1])
+mu, ms = meanVector(c1[1]), meanVector(seq[1])
 uError = max(abs(a - b) for a, b in zip(mu, ms)) / max(abs(c) for c in ms)
 check(uError < 1e-3, 'mean particle velocity relative difference %.1e < 1e-3' % uError)
-xError = max(abs(a - b) for a, b in zip(mean(c1[0]), mean(seq[0])))
+xError = max(abs(a - b) for a, b in zip(meanVector(c1[0]), meanVector(seq[0])))
 check(xError < 1e-5, 'mean particle position difference %.1e m < 1e-5 m' % xError)
 
 refusal = open('log.semiImplicit').read()

@@ -49,16 +49,9 @@ pneuBendFoam > log.tetCheck 2>&1 || { tail -30 log.tetCheck; exit 1; }
 cp system/controlDict.orig system/controlDict
 
 "$PNEUBEND_PYTHON" - <<'PYEOF'
-import re, sys
-ok = True
-def check(cond, text):
-    global ok
-    print(('ok   ' if cond else 'FAIL ') + text)
-    ok = ok and cond
-
-def vectors(path):
-    text = open(path).read()
-    return [tuple(float(v) for v in m) for m in re.findall(r'\((\S+) (\S+) (\S+)\)', text)]
+import os, re, sys
+sys.path.insert(0, os.path.join(os.environ['PNEUBEND_DIR'], 'tests', 'cases'))
+from caseChecks import check, finish, vectors, meanVector, checkCloudBalances
 
 def result(variant):
     base = 'result.%s/lagrangian/demCloud/' % variant
@@ -68,27 +61,19 @@ def result(variant):
     log = open('log.%s' % variant).read()
     return positions, velocities, float(rows[-1][3]), log
 
-def mean(vs):
-    return [sum(v[k] for v in vs) / len(vs) for k in range(3)]
-
 ref = result('reference')
 for variant in ('reference', 'interval10', 'multiRate'):
     positions, velocities, dp, log = result(variant)
-    lost = [int(x) for x in re.findall(r' (\d+) lost;', log)]
-    bal = max(float(x) for x in re.findall(r'momentum balance: .* relative difference (\S+)', log))
-    mass = re.findall(r'\(difference (\S+) kg\)', log)
-    check(lost and lost[-1] == 0 and bal < 1e-12 and max(abs(float(m)) for m in mass) < 1e-15,
-          '%-10s %d particles, none lost, momentum balance %.1e, mass balance to round-off'
-          % (variant, len(positions), bal))
+    checkCloudBalances(variant, log, len(positions))
     if variant == 'reference':
         continue
     check(len(positions) == len(ref[0]), '%-10s particle count %d = reference %d' % (variant, len(positions), len(ref[0])))
     dpError = abs(dp - ref[2]) / ref[2]
     check(dpError < 1e-5, '%-10s pressure drop %.6f Pa, reference %.6f (relative %.1e < 1e-5)' % (variant, dp, ref[2], dpError))
-    mu, mr = mean(velocities), mean(ref[1])
+    mu, mr = meanVector(velocities), meanVector(ref[1])
     uError = max(abs(a - b) for a, b in zip(mu, mr)) / max(abs(c) for c in mr)
     check(uError < 1e-4, '%-10s mean particle velocity relative difference %.1e < 1e-4' % (variant, uError))
-    mx, mxr = mean(positions), mean(ref[0])
+    mx, mxr = meanVector(positions), meanVector(ref[0])
     xError = max(abs(a - b) for a, b in zip(mx, mxr))
     check(xError < 1e-6, '%-10s mean particle position difference %.1e m < 1e-6 m' % (variant, xError))
 
@@ -102,5 +87,5 @@ m = re.search(r'tetrahedron search checked against interpolationCellPoint: (\d+)
 check(m is not None and int(m.group(1)) > 1000 and float(m.group(2)) == 0,
       'cellPoint tetrahedron search: %s interpolations, largest difference from interpolationCellPoint %s m/s (must be 0)'
       % (m.group(1), m.group(2)) if m else 'cellPoint tetrahedron search: no check line in log.tetCheck')
-sys.exit(0 if ok else 1)
+finish()
 PYEOF
