@@ -120,7 +120,9 @@ TEST(MultiRate, EveryParticleThatCanTouchIsSubStepped)
 {
     std::size_t freeTotal = 0, touchedTotal = 0, particleTotal = 0;
     for (std::uint64_t seed = 1; seed <= 12; ++seed) {
-        const std::vector<ParticleInit> cloud = randomCloud(150, 10.0, seed);
+        // (speeds up to 5 m/s: the thrown reach 2 v_max T of every sub-stepped particle
+        // grows with the fastest one, and at 10 m/s few of these 150 could fly free)
+        const std::vector<ParticleInit> cloud = randomCloud(150, 5.0, seed);
         auto reference = makeSystem(false, true, cloud);
         auto multiRate = makeSystem(true, true, cloud);
         // A few outer steps so that contacts and histories exist, in lock-step: the
@@ -173,6 +175,50 @@ TEST(MultiRate, EveryParticleThatCanTouchIsSubStepped)
     EXPECT_GT(touchedTotal, particleTotal / 20);
     std::printf("multi-rate: %zu of %zu particle-outer-steps free, %zu touched\n", freeTotal, particleTotal,
                 touchedTotal);
+}
+
+// A sub-stepped particle that is not in contact now can still be thrown by a collision within
+// the outer step: C (15 m/s) hits B (at rest, 0.15 mm ahead) and B, thrown, reaches A (at rest,
+// 0.3 mm beyond B) before the step ends. By their own paths A and B are clear of each other
+// (r_A + r_B + s_A + s_B = 3.0 mm < 3.1 mm), so only B's collision speed bound (2 v_max T,
+// FreeFlight.hpp) keeps A sub-stepped.
+TEST(MultiRate, AParticleAThrownOneCanReachIsSubStepped)
+{
+    ParticleInit a, b, c;
+    c.position = Vec3(-2.95e-3, 0, 0);
+    c.velocity = Vec3(15, 0, 0);
+    b.position = Vec3(0, 0, 0);
+    a.position = Vec3(3.1e-3, 0, 0);
+    const std::vector<ParticleInit> cloud = {a, b, c};
+
+    // The reference (every particle sub-stepped): A is touched within the outer step
+    auto reference = makeSystem(false, false, cloud);
+    ParticleId idA = 0;
+    for (std::size_t i = 0; i < reference->particles().ownedCount(); ++i) {
+        if (reference->particles().position[i].x() > 3e-3) idA = reference->particles().id[i];
+    }
+    bool aTouched = false;
+    for (std::size_t k = 0; k < subSteps; ++k) {
+        reference->step(subStep);
+        const ParticleStore& p = reference->particles();
+        aTouched = aTouched || p.contactForce[static_cast<std::size_t>(p.indexOf(idA))].squaredNorm() > 0.0;
+    }
+    ASSERT_TRUE(aTouched) << "the scenario must bring B to A within the step";
+
+    // Multi-rate: nothing flies free, and the paths equal the reference
+    auto multiRate = makeSystem(true, false, cloud);
+    multiRate->beginOuterStep(subStep, subSteps);
+    EXPECT_EQ(multiRate->freeFlightCount(), 0u) << "A flew free though the thrown B reaches it";
+    for (std::size_t k = 0; k < subSteps; ++k) multiRate->step(subStep);
+    multiRate->endOuterStep();
+    const ParticleStore& r = reference->particles();
+    const ParticleStore& m = multiRate->particles();
+    for (std::size_t i = 0; i < r.ownedCount(); ++i) {
+        const std::int64_t j = m.indexOf(r.id[i]);
+        ASSERT_GE(j, 0);
+        EXPECT_NEAR((r.position[i] - m.position[static_cast<std::size_t>(j)]).norm(), 0.0, 1e-12)
+            << "particle " << r.id[i];
+    }
 }
 
 // Off by default and for fewer than two sub-steps; a particle heading for a wall within its
@@ -230,7 +276,7 @@ TEST(MultiRate, NothingFreeWhenOffOrNearContact)
 // neighbour list holds every pair again (the brute-force set within r_i + r_j + skin).
 TEST(MultiRate, FreeParticlesAreNotVisitedInTheSubSteps)
 {
-    const std::vector<ParticleInit> cloud = randomCloud(150, 10.0, 5);
+    const std::vector<ParticleInit> cloud = randomCloud(150, 5.0, 5);
     auto dem = makeSystem(true, true, cloud);
     bool innerSubStep = false;
     std::set<ParticleId> forcedInInnerSubSteps, forcedInLastSubStep;

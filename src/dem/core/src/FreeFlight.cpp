@@ -29,18 +29,21 @@ std::size_t FreeFlightClassifier::classify(ParticleStore& particles, const std::
     for (const InjectionZone& zone : injection) maxSpeed = std::max(maxSpeed, zone.speed);
 
     // Reach of every particle over T: its own path bound if it has no contact, the
-    // collision speed bound 2 v_max otherwise
+    // collision speed bound 2 v_max otherwise (thrownReach: also for every particle that
+    // ends up sub-stepped, below)
     reach_.resize(particles.size());
-    double maxRadius = 0.0, maxReach = 0.0;
-    for (std::size_t i = 0; i < particles.size(); ++i) {
+    double maxRadius = 0.0;
+    auto pathReach = [&](std::size_t i, double speed) {
         const double acceleration =
             settings.accelerationSafety * particles.externalForce[i].norm() * particles.inverseMass[i] +
             gravityMagnitude;
+        return speed * T + 0.5 * acceleration * T * T + settings.margin;
+    };
+    auto thrownReach = [&](std::size_t i) { return pathReach(i, 2.0 * maxSpeed); };
+    for (std::size_t i = 0; i < particles.size(); ++i) {
         const bool contact = i >= n || inContact[i] || particles.contactForce[i].squaredNorm() > 0.0;
-        const double speed = contact ? 2.0 * maxSpeed : particles.velocity[i].norm();
-        reach_[i] = speed * T + 0.5 * acceleration * T * T + settings.margin;
+        reach_[i] = contact ? thrownReach(i) : pathReach(i, particles.velocity[i].norm());
         maxRadius = std::max(maxRadius, particles.radius[i]);
-        maxReach = std::max(maxReach, reach_[i]);
     }
 
     // Candidates: no contact, reach within the limit, inside the wall grid, clear of walls
@@ -68,6 +71,16 @@ std::size_t FreeFlightClassifier::classify(ParticleStore& particles, const std::
         }
         if (nearInjection) continue;
         particles.freeFlight[i] = 1;
+    }
+
+    // A sub-stepped particle without contact now may still be thrown by a collision within
+    // T (by another sub-stepped one, or a wall): only a free particle keeps its own path as
+    // its reach. The grid cell covers the largest reach any particle can get (a thrown one:
+    // every speed is at most v_max).
+    double maxReach = 0.0;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        if (i >= n || !particles.freeFlight[i]) reach_[i] = thrownReach(i);
+        maxReach = std::max(maxReach, thrownReach(i));
     }
 
     // Particle-particle clearance on a cell grid of size >= the largest interaction
@@ -114,9 +127,10 @@ std::size_t FreeFlightClassifier::classify(ParticleStore& particles, const std::
         cellStart_[0] = 0;
     }
 
-    std::size_t freeCount = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!particles.freeFlight[i]) continue;
+    // Clearance of every candidate from every other particle; a candidate that fails becomes
+    // sub-stepped, so its reach grows to the thrown bound and the others are tested again
+    // (candidates only ever drop out: a few rounds at most)
+    auto clearOfOthers = [&](std::size_t i) {
         const Vec3& x = particles.position[i];
         const std::int64_t cx = cellCoordinate(x, 0, nx), cy = cellCoordinate(x, 1, ny),
                            cz = cellCoordinate(x, 2, nz);
@@ -138,12 +152,37 @@ std::size_t FreeFlightClassifier::classify(ParticleStore& particles, const std::
                 }
             }
         }
-        if (clear) {
-            ++freeCount;
-        } else {
+        return clear;
+    };
+    // (after the first round only the candidates in the cells around a new drop-out)
+    std::vector<std::uint8_t>& retest = retestCell_;
+    retest.assign(cellCount, 1);
+    std::vector<std::uint8_t>& next = nextRetestCell_;
+    next.assign(cellCount, 0);
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!particles.freeFlight[i] || !retest[static_cast<std::size_t>(cellOfParticle_[i])]) continue;
+            if (clearOfOthers(i)) continue;
             particles.freeFlight[i] = 0;
+            reach_[i] = thrownReach(i);
+            changed = true;
+            const Vec3& x = particles.position[i];
+            const std::int64_t cx = cellCoordinate(x, 0, nx), cy = cellCoordinate(x, 1, ny),
+                               cz = cellCoordinate(x, 2, nz);
+            for (std::int64_t z = std::max<std::int64_t>(cz - 1, 0); z <= std::min(cz + 1, nz - 1); ++z) {
+                for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= std::min(cy + 1, ny - 1); ++y) {
+                    for (std::int64_t xc = std::max<std::int64_t>(cx - 1, 0); xc <= std::min(cx + 1, nx - 1); ++xc) {
+                        next[static_cast<std::size_t>((z * ny + y) * nx + xc)] = 1;
+                    }
+                }
+            }
         }
+        retest.swap(next);
+        std::fill(next.begin(), next.end(), 0);
     }
+    std::size_t freeCount = 0;
+    for (std::size_t i = 0; i < n; ++i) freeCount += particles.freeFlight[i];
     return freeCount;
 }
 

@@ -12,10 +12,13 @@
 //  - its reach s_i = |v_i| T + 1/2 a_i T^2 + margin, with a_i = safety |F_ext,i|/m_i + |g|
 //    (drag varies little over T: its relaxation time is ~1 s against T ~ 1e-4 s), is at
 //    most maxReach;
-//  - every other particle j is farther than r_i + r_j + s_i + s_j, where a particle in
-//    contact may be thrown by its collisions: its reach uses the speed bound 2 v_max
-//    (a collision at most doubles the speed of the lighter partner of a pair; v_max is
-//    the largest speed present, injection included);
+//  - every other particle j is farther than r_i + r_j + s_i + s_j, where every particle
+//    that is sub-stepped (in contact now, or not free for any other reason) may be thrown
+//    by a collision within T: its reach uses the speed bound 2 v_max (a collision at most
+//    doubles the speed of the lighter partner of a pair; v_max is the largest speed
+//    present, injection included); only a free particle keeps its own path s_j.  A
+//    candidate that fails is sub-stepped, its reach grows, and the others are tested
+//    again until none fails;
 //  - the nearest wall facet is farther than r_i + s_i;
 //  - it is farther from every injection plane than 2 r_max,inj + r_i + s_i + 2 v_max T
 //    (new particles appear within 2 r of the plane).
@@ -69,6 +72,7 @@ public:
 
 private:
     std::vector<double> reach_;
+    std::vector<std::uint8_t> retestCell_, nextRetestCell_;  ///< cells to test again
     std::vector<std::int64_t> cellOfParticle_;
     std::vector<std::uint32_t> cellStart_;
     std::vector<std::uint32_t> cellParticles_;
