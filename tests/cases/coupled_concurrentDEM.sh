@@ -20,30 +20,28 @@
 # a few per cent low at the start and 1 % at the end, so dp is low by 1-4e-4
 # at every write (measured); the particles see the gas of the step's start
 # in both runs and relax on the drag time of about 0.1 s.  In a developed,
-# statistically steady flow the lag costs nothing measurable (the chart);
-# concurrentDEM with dragSource semiImplicit is refused naming the entry.
+# statistically steady flow the lag costs nothing measurable (the chart).
+# With dragSource semiImplicit (its source linearised about the gas velocity
+# its DEM step saw, dragVelocity()) concurrent and sequential agree to the
+# same tolerances.
 #------------------------------------------------------------------------------
 . "$PNEUBEND_DIR/tests/cases/coupled_functions"
 coupledCase 0.02 0.01
 foamDictionary -entry writeFormat -set ascii system/controlDict > /dev/null
 cp constant/cloudProperties constant/cloudProperties.orig
 
-for variant in sequential concurrent1 concurrent2 semiImplicit; do
+for variant in sequential concurrent1 concurrent2 semiSequential semiConcurrent; do
     cp constant/cloudProperties.orig constant/cloudProperties
     case $variant in
         sequential) ;;
         concurrent*) echo "concurrentDEM on;" >> constant/cloudProperties ;;
-        semiImplicit)
+        semiSequential)
+            foamDictionary -entry dragSource -set semiImplicit constant/cloudProperties > /dev/null ;;
+        semiConcurrent)
             echo "concurrentDEM on;" >> constant/cloudProperties
             foamDictionary -entry dragSource -set semiImplicit constant/cloudProperties > /dev/null ;;
     esac
     rm -rf 0.01 0.02 postProcessing
-    if [ "$variant" = semiImplicit ]; then
-        if pneuBendFoam > log.$variant 2>&1; then
-            echo "FAIL concurrentDEM with dragSource semiImplicit ran"; exit 1
-        fi
-        continue
-    fi
     pneuBendFoam > log.$variant 2>&1 || { tail -30 log.$variant; exit 1; }
     mkdir -p result.$variant
     cp -r 0.02/lagrangian result.$variant/
@@ -62,7 +60,7 @@ def result(variant):
     return vectors(base + 'positions'), vectors(base + 'U'), dp, open('log.%s' % variant).read()
 
 seq = result('sequential')
-for variant in ('sequential', 'concurrent1', 'concurrent2'):
+for variant in ('sequential', 'concurrent1', 'concurrent2', 'semiSequential', 'semiConcurrent'):
     positions, velocities, dp, log = result(variant)
     checkCloudBalances(variant, log, len(positions))
 
@@ -74,17 +72,21 @@ check(m is not None and 'concurrentDEM: the DEM and coupling lines ran on the DE
       'concurrent: the run profile books the DEM on its thread (wait %s s)' % (m.group(1) if m else '?'))
 check('waiting for the DEM thread' not in seq[3], 'sequential: no DEM thread')
 
-check(len(c1[0]) == len(seq[0]), 'concurrent particle count %d = sequential %d' % (len(c1[0]), len(seq[0])))
-dpError = abs(c1[2] - seq[2]) / seq[2]
-check(dpError < 1e-3, 'mean pressure drop %.6f Pa, sequential %.6f (relative %.1e < 1e-3)' % (c1[2], seq[2], dpError))
-mu, ms = meanVector(c1[1]), meanVector(seq[1])
-uError = max(abs(a - b) for a, b in zip(mu, ms)) / max(abs(c) for c in ms)
-check(uError < 1e-3, 'mean particle velocity relative difference %.1e < 1e-3' % uError)
-xError = max(abs(a - b) for a, b in zip(meanVector(c1[0]), meanVector(seq[0])))
-check(xError < 1e-5, 'mean particle position difference %.1e m < 1e-5 m' % xError)
+def agree(run, base, what):
+    check(len(run[0]) == len(base[0]), '%s: particle count %d = sequential %d' % (what, len(run[0]), len(base[0])))
+    dpError = abs(run[2] - base[2]) / base[2]
+    check(dpError < 1e-3, '%s: mean pressure drop %.6f Pa, sequential %.6f (relative %.1e < 1e-3)'
+          % (what, run[2], base[2], dpError))
+    mu, ms = meanVector(run[1]), meanVector(base[1])
+    uError = max(abs(a - b) for a, b in zip(mu, ms)) / max(abs(c) for c in ms)
+    check(uError < 1e-3, '%s: mean particle velocity relative difference %.1e < 1e-3' % (what, uError))
+    xError = max(abs(a - b) for a, b in zip(meanVector(run[0]), meanVector(base[0])))
+    check(xError < 1e-5, '%s: mean particle position difference %.1e m < 1e-5 m' % (what, xError))
 
-refusal = open('log.semiImplicit').read()
-check("concurrentDEM on" in refusal and "dragSource explicit" in refusal and 'cloudProperties' in refusal,
-      'concurrentDEM with dragSource semiImplicit refused, naming the entry and the allowed setting')
+agree(c1, seq, 'explicit')
+semiSeq, semiConc = result('semiSequential'), result('semiConcurrent')
+check('semiImplicit drag balance' in semiConc[3] and 'concurrentDEM: the DEM and coupling lines ran' in semiConc[3],
+      'semiImplicit concurrent: the implicit drag and the DEM thread both ran')
+agree(semiConc, semiSeq, 'semiImplicit')
 finish()
 PYEOF

@@ -21,7 +21,8 @@
 // velocity over the step is implicit:
 //     S_gas = S - K u^n + K u^(n+1)
 // with -(S - K u^n)/rho explicit here and fvm::Sp(K/rho, U) in UEqn
-// (u^n: the gas velocity of the step start, which the drag saw).
+// (u^n: the gas velocity the drag saw, the step start's; concurrentDEM: the
+// start of the previous step, whose DEM step gave S and K).
 if (voidFraction)
 {
     demCloudPtr->setVoidFraction(alphac);
@@ -32,6 +33,6 @@ particleBodyForce = -particleMomentumSource/rhoGas;
 if (semiImplicitDrag)
 {
     demCloudPtr->setDragCoefficient(particleDragCoefficient);
-    particleBodyForce += particleDragCoefficient*U/rhoGas;
+    particleBodyForce += particleDragCoefficient*demCloudPtr->dragVelocity()/rhoGas;
 }
 phiBodyForces = fvc::flux(particleBodyForce);

@@ -314,15 +314,6 @@ void Foam::demCloud::construct(const vector& g)
     concurrent_ =
         dict.found("concurrentDEM")
      && readChoice(dict, "concurrentDEM", wordList({"on", "off"})) == "on";
-    if (concurrent_ && semiImplicit_)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'concurrentDEM on' in " << dict.name() << " needs"
-            << " 'dragSource explicit': the semi-implicit source linearises"
-            << " the drag about the gas velocity of its own DEM step, which"
-            << " concurrentDEM's lagged source does not have (allowed with"
-            << " semiImplicit: concurrentDEM off)" << exit(FatalIOError);
-    }
     if (concurrent_)
     {
         Ustart_.reset
@@ -332,6 +323,22 @@ void Foam::demCloud::construct(const vector& g)
                 IOobject
                 (
                     U_.name() + ".demStart",
+                    mesh_.time().timeName(),
+                    mesh_,
+                    IOobject::NO_READ,
+                    IOobject::NO_WRITE,
+                    false
+                ),
+                U_
+            )
+        );
+        dragVelocity_.reset
+        (
+            new volVectorField
+            (
+                IOobject
+                (
+                    U_.name() + ".drag",
                     mesh_.time().timeName(),
                     mesh_,
                     IOobject::NO_READ,
@@ -1148,7 +1155,9 @@ void Foam::demCloud::advanceParticles(const label nSub)
     // source multiplies the cell's gas-particle slip by about 1 - N per gas
     // step.
     stepCouplingNumber_ = 0;
-    cellDragCoefficient_ = 0;
+    scalarField& cellDragCoefficient = pendingDragCoefficient_;
+    cellDragCoefficient.setSize(mesh_.nCells());
+    cellDragCoefficient = 0;
     if (twoWay())
     {
         scalarField cellCoefficient(mesh_.nCells(), Zero);
@@ -1177,7 +1186,7 @@ void Foam::demCloud::advanceParticles(const label nSub)
                     max(cellResponse[celli], dtf*stiffness/m[i]);
             }
         }
-        cellDragCoefficient_ = cellCoefficient;
+        cellDragCoefficient = cellCoefficient;
         // (plain fields: no registered DimensionedField temporaries)
         const scalarField& V = mesh_.V().field();
         scalarField N(mesh_.nCells());
@@ -1215,6 +1224,13 @@ void Foam::demCloud::finishStep()
     }
     cellImpulse_.swap(pendingCellImpulse_);
     stepParticleImpulse_ = pendingParticleImpulse_;
+    cellDragCoefficient_.swap(pendingDragCoefficient_);
+    if (concurrent_)
+    {
+        // The gas velocity the drag of this step saw: the semi-implicit
+        // source's linearisation point when the next gas step takes it
+        *dragVelocity_ == *Ustart_;
+    }
     for (const std::string& lost : stepLost_)
     {
         WarningInFunction << lost.c_str() << endl;
@@ -1635,6 +1651,12 @@ void Foam::demCloud::setVoidFraction(volScalarField& alphac) const
 {
     alphac.primitiveFieldRef() = alphac_;
     alphac.correctBoundaryConditions();
+}
+
+
+const Foam::volVectorField& Foam::demCloud::dragVelocity() const
+{
+    return concurrent_ ? *dragVelocity_ : U_;
 }
 
 

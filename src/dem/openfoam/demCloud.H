@@ -151,8 +151,9 @@ Description
     gas while it runs: it writes no output and no registered field (the
     reports, checks, analysis and wear fields follow on the main thread once
     it is done), and the mesh's demand-driven data it reads are built at
-    construction.  Runs are deterministic.  Needs dragSource explicit (the
-    semi-implicit source linearises about its own step's gas velocity).
+    construction.  Runs are deterministic.  dragSource semiImplicit
+    linearises the lagged source about the gas velocity its DEM step saw
+    (dragVelocity()).
 
     Serial runs only (a parallel run stops with a FatalError).
 
@@ -405,6 +406,10 @@ private:
             //  finishStep()
             vectorField pendingCellImpulse_;
             vector pendingParticleImpulse_ = Zero;
+            scalarField pendingDragCoefficient_;
+
+            //- The gas velocity the last finished DEM step's drag saw
+            std::unique_ptr<volVectorField> dragVelocity_;
             std::unique_ptr<volVectorField> Ustart_;
             std::thread demThread_;
 
@@ -660,8 +665,14 @@ public:
         void setVoidFraction(volScalarField& alphac) const;
 
         //- Sets K = sum(f/|u - v|)/V_cell [kg/m^3/s] of the particles of each
-        //  cell at the end of the last evolve() (zero for oneWay/none)
+        //  cell at the end of the last finished DEM step (zero for
+        //  oneWay/none)
         void setDragCoefficient(volScalarField& K) const;
+
+        //- The gas velocity the drag of the last finished DEM step saw (the
+        //  semi-implicit source's linearisation point): U, or with
+        //  concurrentDEM the copy its step started from
+        const volVectorField& dragVelocity() const;
 
         //- Writes the cloud and the restart state at write times
         void write() const;
