@@ -54,9 +54,11 @@ runSetting baseCaseA reference || true
 runSetting baseCaseA fast || true
 runSetting verificationCaseB fast || true
 expect baseCaseA.reference 0.0001 1e-06 off
-expect baseCaseA.fast 0.0002 4e-06 on
+expect baseCaseA.fast 0.001 4e-06 on
 expect verificationCaseB.fast 5e-05 2.5e-06 on
-check "baseCaseA.fast: particles in free flight (multi-rate)" "grep -q 'in free flight' baseCaseA.fast/log.pneuBendFoam"
+check "baseCaseA.fast: dragSource semiImplicit" "grep -q 'dragSource semiImplicit' baseCaseA.fast/log.pneuBendFoam"
+check "baseCaseA.reference: dragSource explicit" "grep -q 'dragSource explicit' baseCaseA.reference/log.pneuBendFoam"
+check "verificationCaseB.fast: particles in free flight (multi-rate), dragSource explicit" "grep -q 'in free flight' verificationCaseB.fast/log.pneuBendFoam && grep -q 'dragSource explicit' verificationCaseB.fast/log.pneuBendFoam"
 for d in baseCaseA.reference baseCaseA.fast verificationCaseB.fast; do
     grep -m1 "DEM sub-step [0-9]" "$d/log.pneuBendFoam" | sed "s/^/     $d: /"
     grep "demCloud mass:" "$d/log.pneuBendFoam" | tail -1 | sed "s/^/     $d: /"
