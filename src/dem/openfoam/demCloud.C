@@ -316,13 +316,15 @@ void Foam::demCloud::construct(const vector& g)
      && readChoice(dict, "concurrentDEM", wordList({"on", "off"})) == "on";
     if (concurrent_)
     {
-        Ustart_.reset
-        (
-            new volVectorField
+        // Unregistered copies of U: the DEM thread's gas velocity and the
+        // one the last finished DEM step saw
+        auto copyOfU = [this](const word& suffix)
+        {
+            return new volVectorField
             (
                 IOobject
                 (
-                    U_.name() + ".demStart",
+                    U_.name() + suffix,
                     mesh_.time().timeName(),
                     mesh_,
                     IOobject::NO_READ,
@@ -330,24 +332,10 @@ void Foam::demCloud::construct(const vector& g)
                     false
                 ),
                 U_
-            )
-        );
-        dragVelocity_.reset
-        (
-            new volVectorField
-            (
-                IOobject
-                (
-                    U_.name() + ".drag",
-                    mesh_.time().timeName(),
-                    mesh_,
-                    IOobject::NO_READ,
-                    IOobject::NO_WRITE,
-                    false
-                ),
-                U_
-            )
-        );
+            );
+        };
+        Ustart_.reset(copyOfU(".demStart"));
+        dragVelocity_.reset(copyOfU(".drag"));
         // The mesh's demand-driven data the DEM thread reads, built here
         (void)mesh_.cells();
         (void)mesh_.faceCentres();
