@@ -898,6 +898,12 @@ void Foam::demCloud::computeDrag()
     const double dragStart = wallClock();
     locateTime_ += dragStart - locateStart;
 
+    // (the ids located above set the size of the per-id lists)
+    if (tetSearch_ && tetOfId_.size() < cellOfId_.size())
+    {
+        tetOfId_.resize(cellOfId_.size(), -1);
+    }
+
     // The drag law at every call, with the particle's current velocity
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -924,10 +930,6 @@ void Foam::demCloud::computeDrag()
             // cellPoint: the particle's tetrahedron (its last one tried
             // first) and the weights of the cell and its three points
             const point position(x[3*i], x[3*i + 1], x[3*i + 2]);
-            if (tetOfId_.size() < cellOfId_.size())
-            {
-                tetOfId_.resize(cellOfId_.size(), -1);
-            }
             barycentric weights;
             label& tetI = tetOfId_[id];
             const label hint = tetI;
