@@ -51,6 +51,21 @@ def checkCloudBalances(label, log, count):
                  '%-11s %d particles, none lost, mass balance to round-off' % (label, count))
 
 
+def stateParticles(paths):
+    """The particle rows (id first, 12 columns: id, ..., position at 3:6, velocity at
+    6:9) of one or more DEM restart states (<time>/uniform/demState; a decomposed run:
+    one per processor), together, sorted by id."""
+    import numpy as np
+    rows = []
+    for path in paths:
+        lines = open(path).read().split('\n')
+        k = [i for i, l in enumerate(lines) if l.startswith('particles ')][0]
+        n = int(lines[k].split()[1])
+        rows += [[float(x) for x in lines[k + 1 + i].split()[:12]] for i in range(n)]
+    rows = np.array(rows).reshape(-1, 12)
+    return rows[np.argsort(rows[:, 0])]
+
+
 def compareStates(pathA, pathB):
     """Two DEM restart states (<time>/uniform/demState): the account lines and, if
     they hold the same particles, the largest position and velocity differences

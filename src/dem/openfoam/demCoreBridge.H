@@ -160,6 +160,59 @@ typedef std::function<int(const double* point, bool isWall)>
     ContactClassifier;
 
 
+//- The processes of a decomposed run, as the core needs them (the adapter
+//  implements it over OpenFOAM's Pstream).  Every call is collective: all
+//  processes make it at the same point.
+class ProcessExchange
+{
+public:
+    virtual ~ProcessExchange() = default;
+    virtual int rank() const = 0;
+    virtual int processCount() const = 0;
+    //- Logical or over the processes
+    virtual bool anyOf(bool flag) = 0;
+    //- Maximum over the processes
+    virtual double maxOf(double value) = 0;
+    //- send[p]: the bytes for process p (send[rank()] empty); on return
+    //  received[p] holds what p sent to this process
+    virtual void exchangeBytes
+    (
+        const std::vector<std::vector<char>>& send,
+        std::vector<std::vector<char>>& received
+    ) = 0;
+};
+
+//- An owned particle (index) whose centre left this process's domain, and
+//  the process that holds it now
+struct ParticleDeparture
+{
+    std::size_t index;
+    int rank;
+};
+
+//- The decomposition of the particles over the processes
+//  (DEMCore::setDecomposition; pneuBendDEM/DomainExchange.hpp)
+struct DecompositionData
+{
+    ProcessExchange* exchange = nullptr;
+    //- Once per DEM step after the drift: the owned particles that left
+    std::function<void(std::vector<ParticleDeparture>&)> departures;
+    //- Before a departing particle leaves: the adapter's own bytes for it
+    std::function<void(std::size_t index, int toRank, std::vector<char>&)>
+        departing;
+    //- A particle arrived (owned here now, at index) with those bytes
+    std::function
+    <
+        void(std::size_t index, int fromRank, const char*, std::size_t)
+    > arrived;
+    //- The other processes whose domain comes within reach of a point
+    std::function<void(const double* point, double reach, std::vector<int>&)>
+        ghostRanks;
+    //- The process whose domain holds an injection candidate's centre
+    std::function<int(const double* centre)> injectionRank;
+};
+
+
 class DEMCore
 {
     struct Impl;
@@ -228,6 +281,19 @@ public:
         //  material; throws CoreError naming the file and line.  Returns the
         //  number of particles added.
         std::size_t addParticlesFromFile(const std::string& path);
+        //- The same in a decomposed run: every process reads the file and
+        //  adds the particles whose centre it holds (held(point)); the
+        //  others' ids are skipped, so ids are the same on every process.
+        //  Returns the number added here
+        std::size_t addParticlesFromFile
+        (
+            const std::string& path,
+            const std::function<bool(const double* point)>& held
+        );
+        //- Runs decomposed (before the first step): every process has the
+        //  whole wall, outlets and injectors, and its own particles
+        void setDecomposition(const DecompositionData& data);
+        bool decomposed() const;
 
 
     // Running
@@ -254,6 +320,8 @@ public:
     // Particle views (valid until the next step)
 
         std::size_t size() const;
+        //- Decomposed run: the ghost copies of other processors' particles
+        std::size_t ghostCount() const;
         const std::uint64_t* ids() const;
         const double* positions() const;
         const double* velocities() const;

@@ -4,6 +4,7 @@
 #include "demCoreBridge.H"
 
 #include "pneuBendDEM/DEMSystem.hpp"
+#include "pneuBendDEM/DomainExchange.hpp"
 #include "pneuBendDEM/ParticleFile.hpp"
 #include "pneuBendDEM/ContactFormulas.hpp"
 #include "pneuBendDEM/StlFile.hpp"
@@ -73,12 +74,38 @@ dem::ElasticMaterial toElastic(const ElasticData& d)
     return m;
 }
 
+// The core's view of the adapter's process exchange
+class ExchangeAdapter
+:
+    public dem::DomainExchange
+{
+    ProcessExchange& exchange_;
+
+public:
+    explicit ExchangeAdapter(ProcessExchange& exchange) : exchange_(exchange) {}
+
+    int rank() const override { return exchange_.rank(); }
+    int processCount() const override { return exchange_.processCount(); }
+    bool anyOf(bool flag) override { return exchange_.anyOf(flag); }
+    double maxOf(double value) override { return exchange_.maxOf(value); }
+    void exchangeBytes
+    (
+        const std::vector<std::vector<char>>& send,
+        std::vector<std::vector<char>>& received
+    ) override
+    {
+        exchange_.exchangeBytes(send, received);
+    }
+};
+
 } // namespace
 
 
 struct DEMCore::Impl
 {
     dem::DEMSystem system;
+    std::unique_ptr<ExchangeAdapter> exchange;
+    std::vector<ParticleDeparture> departures;
     int particleMaterial = 0;
     int wallMaterial = 0;
     bool finalised = false;
@@ -281,6 +308,100 @@ std::size_t DEMCore::addParticlesFromFile(const std::string& path)
 }
 
 
+std::size_t DEMCore::addParticlesFromFile
+(
+    const std::string& path,
+    const std::function<bool(const double* point)>& held
+)
+{
+    impl_->finalise();
+    return guarded([&]() {
+        std::vector<dem::ParticleInit> inits = dem::readParticleFile(path);
+        std::size_t added = 0;
+        for (dem::ParticleInit& p : inits)
+        {
+            p.material = impl_->particleMaterial;
+            if (held(p.position.data()))
+            {
+                impl_->system.addParticle(p);
+                ++added;
+            }
+            else
+            {
+                impl_->system.skipParticleId();
+            }
+        }
+        return added;
+    });
+}
+
+
+void DEMCore::setDecomposition(const DecompositionData& data)
+{
+    if (!data.exchange || !data.departures || !data.departing || !data.arrived
+     || !data.ghostRanks || !data.injectionRank)
+    {
+        throw std::logic_error("DEMCore::setDecomposition: incomplete data");
+    }
+    impl_->finalise();
+    impl_->exchange.reset(new ExchangeAdapter(*data.exchange));
+    dem::DecompositionCallbacks callbacks;
+    callbacks.exchange = impl_->exchange.get();
+    Impl* impl = impl_.get();
+    const auto departures = data.departures;
+    callbacks.departures =
+        [impl, departures]
+        (const dem::ParticleStore&, std::vector<dem::Departure>& out)
+        {
+            impl->departures.clear();
+            departures(impl->departures);
+            for (const ParticleDeparture& d : impl->departures)
+            {
+                dem::Departure departure;
+                departure.index = d.index;
+                departure.rank = d.rank;
+                out.push_back(departure);
+            }
+        };
+    const auto departing = data.departing;
+    callbacks.departing =
+        [departing]
+        (
+            const dem::ParticleStore&, std::size_t index, int toRank,
+            std::vector<char>& payload
+        )
+        {
+            departing(index, toRank, payload);
+        };
+    const auto arrived = data.arrived;
+    callbacks.arrived =
+        [arrived]
+        (
+            const dem::ParticleStore&, std::size_t index, int fromRank,
+            const char* payload, std::size_t size
+        )
+        {
+            arrived(index, fromRank, payload, size);
+        };
+    const auto ghostRanks = data.ghostRanks;
+    callbacks.ghostRanks =
+        [ghostRanks](const Vec3& x, double reach, std::vector<int>& ranks)
+        {
+            ghostRanks(x.data(), reach, ranks);
+        };
+    const auto injectionRank = data.injectionRank;
+    callbacks.injectionRank =
+        [injectionRank](const Vec3& x) { return injectionRank(x.data()); };
+    guarded([&]() { impl_->system.setDecomposition(callbacks); return 0; });
+}
+
+
+bool DEMCore::decomposed() const
+{
+    return impl_->system.decomposed();
+}
+
+
 void DEMCore::step(double dt)
 {
     impl_->finalise();
@@ -322,6 +443,12 @@ double DEMCore::time() const
 std::uint64_t DEMCore::stepCount() const
 {
     return impl_->system.stepCount();
+}
+
+
+std::size_t DEMCore::ghostCount() const
+{
+    return impl_->system.particles().ghostCount();
 }
 
 

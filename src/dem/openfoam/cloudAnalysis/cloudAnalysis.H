@@ -25,6 +25,10 @@ Description
 
     Output, text with '#' headers, in postProcessing/<name>/<startTime>/:
 
+    In a decomposed run every processor analyses its own particles (a
+    particle moving to another processor takes its previous gas step's
+    position along) and the master writes the sums over the processors
+    into the case's postProcessing/.
       holdUp.dat          every holdUpInterval gas steps: time, particle
                           count and mass in the cell zones bendLower,
                           bendUpper, both, and in the whole domain (by the
@@ -203,6 +207,11 @@ private:
         void readGeometry();
         void writeWindow() const;
 
+        //- Decomposed run: moves the window's sums of every processor
+        //  onto the master (which then holds the totals, the others zero:
+        //  what they add later is summed in at the next gather)
+        void gatherWindow();
+
 
 public:
 
@@ -238,6 +247,18 @@ public:
         //- After each gas step's evolve(): cellOfId = cell of each
         //  particle by DEM id
         void update(const std::vector<label>& cellOfId);
+
+        //- A particle leaving for another processor (decomposed run):
+        //  appends its previous gas step's position and velocity
+        void pack(const std::size_t id, std::vector<char>& payload) const;
+
+        //- The same arriving: reads what pack() wrote
+        void unpack
+        (
+            const std::size_t id,
+            const char*& cursor,
+            const char* end
+        );
 };
 
 

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "coreSetup.H"
+#include "cloudDecomposition.H"
 #include "bendGeometry.H"
 #include "dictionaryChecks.H"
 
@@ -668,25 +669,38 @@ void Foam::coreSetup::addGeometry
     const labelList& wallPatches,
     const wordList& outletNames,
     const label inletPatch,
-    const pneuBend::coupling::InjectionData& injection
+    const pneuBend::coupling::InjectionData& injection,
+    List<labelList>& wallFaceCounts
 )
 {
     const polyBoundaryMesh& patches = mesh.boundaryMesh();
+    // (decomposed: the faces of every processor)
+    const auto faces = [&](const polyPatch& pp, labelList& counts)
+    {
+        if (Pstream::parRun())
+        {
+            return cloudDecomposition::globalFaces(pp, counts);
+        }
+        counts = labelList(1, pp.size());
+        return patchFaces(pp);
+    };
+    wallFaceCounts.setSize(wallPatches.size());
     try
     {
-        for (const label patchi : wallPatches)
+        forAll(wallPatches, k)
         {
-            core.addWalls(patchFaces(patches[patchi]));
+            core.addWalls(faces(patches[wallPatches[k]], wallFaceCounts[k]));
         }
         addWallSurface(core, mesh, dict);
+        labelList counts;
         for (const word& name : outletNames)
         {
             const label patchi = patchIndex(mesh, dict, "outlets", name);
-            core.addOutlet(name, patchFaces(patches[patchi]));
+            core.addOutlet(name, faces(patches[patchi], counts));
         }
         core.addInjector
         (
-            "injection", injection, patchFaces(patches[inletPatch])
+            "injection", injection, faces(patches[inletPatch], counts)
         );
     }
     catch (const pneuBend::coupling::CoreError& e)
@@ -715,7 +729,7 @@ void Foam::coreSetup::addManualInjection
     file.expand();
     if (!file.isAbsolute())
     {
-        file = mesh.time().path()/file;
+        file = mesh.time().globalPath()/file;
     }
     if (!isFile(file))
     {
@@ -731,8 +745,28 @@ void Foam::coreSetup::addManualInjection
     }
     try
     {
-        const std::size_t n = core.addParticlesFromFile(file);
-        Info<< "demCloud " << cloudName << ": " << label(n)
+        // (decomposed: each processor adds the particles in its cells)
+        label n = 0;
+        if (Pstream::parRun())
+        {
+            n = label
+            (
+                core.addParticlesFromFile
+                (
+                    file,
+                    [&mesh](const double* x)
+                    {
+                        return mesh.findCell(point(x[0], x[1], x[2])) >= 0;
+                    }
+                )
+            );
+            reduce(n, sumOp<label>());
+        }
+        else
+        {
+            n = label(core.addParticlesFromFile(file));
+        }
+        Info<< "demCloud " << cloudName << ": " << n
             << " particles from " << file << endl;
     }
     catch (const pneuBend::coupling::CoreError& e)

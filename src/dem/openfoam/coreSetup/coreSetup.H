@@ -164,7 +164,10 @@ word addWallSurface
     const dictionary& cloudDict
 );
 
-//- Gives the core its walls (addWallSurface), outlets and injector
+//- Gives the core its walls (addWallSurface), outlets and injector; in a
+//  decomposed run every processor's faces of them (the same wall, outlets
+//  and injector on every processor), with wallFaceCounts[k][p] the faces
+//  of wall patch k from processor p
 void addGeometry
 (
     pneuBend::coupling::DEMCore& core,
@@ -173,7 +176,8 @@ void addGeometry
     const labelList& wallPatches,
     const wordList& outletNames,
     const label inletPatch,
-    const pneuBend::coupling::InjectionData& injection
+    const pneuBend::coupling::InjectionData& injection,
+    List<labelList>& wallFaceCounts
 );
 
 //- Start-up checks of the patches and the injection: every open patch

@@ -10,6 +10,7 @@
 #include "cloudAnalysis.H"
 #include "dictionaryChecks.H"
 #include "modelSelection.H"
+#include "cloudDecomposition.H"
 
 #include <cmath>
 #include <sstream>
@@ -74,18 +75,11 @@ Foam::demCloud::demCloud
     stepInlet_(0),
     stepFreeFlight_(0),
     tracking_(U.mesh()),
-    io_(U.mesh(), cloudName_, dict_)
+    io_(U.mesh(), cloudName_, dict_),
+    locatedInStep_(false),
+    transfersSinceReport_(0),
+    reportedWallTime_(0)
 {
-    if (Pstream::parRun())
-    {
-        FatalErrorInFunction
-            << "demCloud runs in serial only (no domain decomposition of the"
-            << " DEM yet): this case has constant/" << dictName
-            << ", so its particles would be left out of a parallel run."
-            << nl << "    Run pneuBendFoam without -parallel, or, for the"
-            << " gas alone, remove constant/" << dictName
-            << " before decomposePar" << exit(FatalError);
-    }
     construct(g);
 
     // Run analysis (cloudAnalysis/cloudAnalysis.H)
@@ -244,10 +238,14 @@ void Foam::demCloud::construct(const vector& g)
             << "In " << dict.name() << ": " << e.what()
             << " (parameter " << e.parameter() << ")" << exit(FatalIOError);
     }
+    List<labelList> wallFaceCounts;
     coreSetup::addGeometry
     (
-        *core_, mesh_, dict, wallPatches, outletNames, inletPatch, injection
+        *core_, mesh_, dict, wallPatches, outletNames, inletPatch, injection,
+        wallFaceCounts
     );
+    // (decomposed: before any particle is added; demCloudParallel.C)
+    decompose(inletPatch);
 
     if (selection.automatic())
     {
@@ -290,6 +288,10 @@ void Foam::demCloud::construct(const vector& g)
     );
     coupling_->updateVoidFraction(tracking_, *core_);
     wear_.reset(new wallWear(mesh_, wallPatches));
+    if (Pstream::parRun())
+    {
+        wear_->setGlobalFaceCounts(wallFaceCounts);
+    }
 }
 
 
@@ -360,13 +362,23 @@ void Foam::demCloud::computeDrag()
     // last sub-step of the gas step)
     const double locateStart = runProfile::wallClock();
     const std::uint8_t* skip = core.externalForceSkips();
-    if (refreshGasVelocity_ && !frozen_)
+    if (locatedInStep_)
     {
-        // The impulse of the drag evaluated in the cells held so far
-        // (momentumSource.H: the source where the particle went)
-        source_->book(core, tracking_.cellOfId(), skip);
+        // Decomposed: booked and located before the step's rebuild
+        // (findDepartures); the particles new since then
+        tracking_.locateNew(n, ids, x, core.radii(), skip);
+        locatedInStep_ = false;
     }
-    tracking_.locate(n, ids, x, core.radii(), skip, refreshGasVelocity_);
+    else
+    {
+        if (refreshGasVelocity_ && !frozen_)
+        {
+            // The impulse of the drag evaluated in the cells held so far
+            // (momentumSource.H: the source where the particle went)
+            source_->book(core, tracking_.cellOfId(), skip);
+        }
+        tracking_.locate(n, ids, x, core.radii(), skip, refreshGasVelocity_);
+    }
     const double dragStart = runProfile::wallClock();
     profile_.locateTime += dragStart - locateStart;
 
@@ -574,7 +586,20 @@ void Foam::demCloud::finishStep()
     stepping_->stepFinished();
     for (const std::string& lost : stepLost_)
     {
-        WarningInFunction << lost.c_str() << endl;
+        // (decomposed: every processor reports its own)
+        if (Pstream::parRun())
+        {
+            Pout<< "--> FOAM Warning: " << lost.c_str() << endl;
+        }
+        else
+        {
+            WarningInFunction << lost.c_str() << endl;
+        }
+    }
+    if (Pstream::parRun())
+    {
+        reduce(stepInlet_, sumOp<label>());
+        reduce(stepExited_, sumOp<label>());
     }
     if (stepInlet_)
     {
@@ -597,7 +622,7 @@ void Foam::demCloud::finishStep()
     profile_.totalSimulatedTime += dtf;
     ++gasSteps_;
 
-    const pneuBend::dem::MassAccount a = core_->account();
+    const pneuBend::dem::MassAccount a = account();
     Info<< "demCloud " << cloudName_ << ": " << a.inDomainCount
         << " in domain, " << a.injectedCount << " injected, "
         << a.exitedCount << " exited, " << a.lostCount << " lost, "
@@ -605,8 +630,9 @@ void Foam::demCloud::finishStep()
         << nSub << " DEM sub-steps, "
         << profile_.stepWallTime/(1e3*dtf)
         << " s wall time per simulated ms; max Re "
-        << drag_->stepMaxReynolds()
-        << ", coupling number " << source_->stepCouplingNumber()
+        << returnReduce(drag_->stepMaxReynolds(), maxOp<scalar>())
+        << ", coupling number "
+        << returnReduce(source_->stepCouplingNumber(), maxOp<scalar>())
         << (stepFreeFlight_ ? "; " + std::to_string(stepFreeFlight_) + " in free flight" : std::string()).c_str()
         << nl
         << "demCloud mass: injected " << a.injectedMass << " kg = in domain "
@@ -627,6 +653,7 @@ void Foam::demCloud::finishStep()
     if (gasSteps_ % checkInterval_ == 0)
     {
         coreSetup::checkDelivery(*core_, dict_, cloudName_, false);
+        reportDecomposition();
         const pneuBend::dem::StateDiagnosis diagnosis = core_->checkState();
         if (!diagnosis.healthy)
         {
@@ -639,7 +666,8 @@ void Foam::demCloud::finishStep()
 
         // The regime from the state: the peak local solids fraction
         // decides whether the coupling is adequate
-        if (core_->size())
+        // (decomposed: collective, on every processor alike)
+        if (returnReduce(core_->size() > 0, orOp<bool>()))
         {
             if (!solidsAverage_)
             {
@@ -649,6 +677,7 @@ void Foam::demCloud::finishStep()
                 {
                     maxRadius = max(maxRadius, core_->radii()[i]);
                 }
+                reduce(maxRadius, maxOp<scalar>());
                 solidsAverage_.reset
                 (
                     new solidsFractionAverage(mesh_, maxRadius, cloudName_)

@@ -158,8 +158,10 @@ SourceFiles
 #include "steppingModel.H"
 #include "wallWear.H"
 
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -170,6 +172,11 @@ namespace coupling
 {
     class DEMCore;
     struct InjectionData;
+    struct ParticleDeparture;
+}
+namespace dem
+{
+    struct MassAccount;
 }
 }
 
@@ -177,6 +184,7 @@ namespace Foam
 {
 
 class cloudAnalysis;
+class cloudDecomposition;
 class solidsFractionAverage;
 
 /*---------------------------------------------------------------------------*\
@@ -260,6 +268,22 @@ private:
 
         std::unique_ptr<pneuBend::coupling::DEMCore> core_;
 
+        //- Decomposed run: the processors' part (nullptr in serial)
+        std::unique_ptr<cloudDecomposition> decomposition_;
+
+        //- Decomposed run: the processor face each departing particle
+        //  crossed, by id, until it has left
+        std::unordered_map<std::uint64_t, label> departureFace_;
+
+        //- The particles were located in this DEM sub-step's departure
+        //  check (decomposed run: before the step's rebuild)
+        bool locatedInStep_;
+
+        //- Decomposed run: particles sent to other processors and the DEM
+        //  wall time at the last decomposition report
+        label transfersSinceReport_;
+        scalar reportedWallTime_;
+
         // The sub-models
 
             autoPtr<couplingModel> coupling_;
@@ -287,6 +311,24 @@ private:
         //- Builds the sub-models and the core from the mesh and the
         //  dictionary, and reads the start time's state
         void construct(const vector& g);
+
+        //- Decomposed run: the cloud over the processors (after the
+        //  geometry, before any particle is added; demCloudParallel.C)
+        void decompose(const label inletPatch);
+
+        //- Decomposed run: the particles that left this processor in the
+        //  DEM sub-step's drift (located at the refresh sub-steps)
+        void findDepartures
+        (
+            std::vector<pneuBend::coupling::ParticleDeparture>& departures
+        );
+
+        //- Decomposed run: particles and ghosts per processor, transfers,
+        //  the DEM's load imbalance (every checkInterval gas steps)
+        void reportDecomposition();
+
+        //- The mass account over all processors
+        pneuBend::dem::MassAccount account() const;
 
         //- The start-up report and the sub-step check
         void checkTimeStep

@@ -10,6 +10,7 @@
 #include "coreSetup.H"
 #include "regimeReport.H"
 #include "cloudAnalysis.H"
+#include "cloudDecomposition.H"
 
 #include <cmath>
 #include <sstream>
@@ -68,7 +69,7 @@ void Foam::demCloud::writeProfile() const
 void Foam::demCloud::writeSummary() const
 {
     coreSetup::checkDelivery(*core_, dict_, cloudName_, true);
-    const pneuBend::dem::MassAccount a = core_->account();
+    const pneuBend::dem::MassAccount a = account();
     Info<< nl << "demCloud " << cloudName_ << " summary:" << nl
         << "    particles: " << a.injectedCount << " injected, "
         << a.inDomainCount << " in domain, " << a.exitedCount << " exited, "

@@ -162,10 +162,27 @@ Foam::scalar Foam::regimeReport::writeState
 {
     const label peakCell = findMax(alphap);
     const label averagedCell = findMax(averaged);
+    const scalar mean = gSum(alphap*mesh_.V())/gSum(mesh_.V());
+    if (Pstream::parRun())
+    {
+        // (decomposed: the peaks over the processors)
+        const scalar peak =
+            returnReduce(peakCell >= 0 ? alphap[peakCell] : 0, maxOp<scalar>());
+        const scalar averagedPeak = returnReduce
+        (
+            averagedCell >= 0 ? averaged[averagedCell] : 0, maxOp<scalar>()
+        );
+        Info<< "demCloud " << cloudName_ << " regime: peak local solids"
+            << " fraction " << peak << ", mean " << mean << "; over >= "
+            << solidsFractionAverage::nParticleVolumes << " particle"
+            << " volumes: peak " << averagedPeak << " (over the "
+            << Pstream::nProcs() << " processors)" << endl;
+        return averagedPeak;
+    }
     Info<< "demCloud " << cloudName_ << " regime: peak local solids"
         << " fraction " << alphap[peakCell] << " (cell " << peakCell
         << ", volume " << mesh_.V()[peakCell] << " m^3), mean "
-        << gSum(alphap*mesh_.V())/gSum(mesh_.V()) << "; over >= "
+        << mean << "; over >= "
         << solidsFractionAverage::nParticleVolumes << " particle volumes:"
         << " peak " << averaged[averagedCell] << " (around cell "
         << averagedCell << ")" << endl;

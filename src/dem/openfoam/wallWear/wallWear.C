@@ -6,6 +6,8 @@
 #include "demCoreBridge.H"
 #include "calculatedFvPatchFields.H"
 #include "surfaceFields.H"
+#include "Pstream.H"
+#include "PstreamReduceOps.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -47,13 +49,91 @@ Foam::wallWear::wallWear(const fvMesh& mesh, const labelList& wallPatches)
 }
 
 
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::wallWear::addDecomposed
+(
+    const std::vector<pneuBend::dem::WallFaceWear>& wear,
+    std::uint64_t unmapped
+)
+{
+    const label nProcs = Pstream::nProcs();
+    label nGlobal = 0;
+    for (const labelList& counts : globalFaceCounts_)
+    {
+        nGlobal += sum(counts);
+    }
+    // The four sums of every global face, summed over the processors (a
+    // processor that recorded nothing yet sends zeros)
+    scalarList sums(4*nGlobal, Zero);
+    if (label(wear.size()) == nGlobal)
+    {
+        for (label i = 0; i < nGlobal; ++i)
+        {
+            sums[4*i] = scalar(wear[i].impacts);
+            sums[4*i + 1] = wear[i].impactEnergy;
+            sums[4*i + 2] = wear[i].normalWork;
+            sums[4*i + 3] = wear[i].tangentialWork;
+        }
+    }
+    else if (!wear.empty())
+    {
+        FatalErrorInFunction
+            << "Internal: the core's wear has " << wear.size() << " faces, the"
+            << " wall patches " << nGlobal << " over the processors"
+            << abort(FatalError);
+    }
+    reduce(sums, sumOp<scalarList>());
+    label totalUnmapped = label(unmapped);
+    reduce(totalUnmapped, sumOp<label>());
+    if (totalUnmapped > label(unmappedReported_))
+    {
+        WarningInFunction
+            << totalUnmapped - label(unmappedReported_) << " particle-wall"
+            << " contact(s) (contact-steps) had no wall face within the"
+            << " search reach of their contact point: their wear is not in"
+            << " the wear fields (" << totalUnmapped << " in the run)" << endl;
+        unmappedReported_ = std::uint64_t(totalUnmapped);
+    }
+
+    label offset = 0;
+    forAll(wallPatches_, k)
+    {
+        const label patchi = wallPatches_[k];
+        const labelList& counts = globalFaceCounts_[k];
+        label mine = offset;
+        for (label proci = 0; proci < Pstream::myProcNo(); ++proci)
+        {
+            mine += counts[proci];
+        }
+        const scalarField& magSf = mesh_.magSf().boundaryField()[patchi];
+        forAll(magSf, facei)
+        {
+            for (label f = 0; f < 4; ++f)
+            {
+                fields_[f].boundaryFieldRef()[patchi][facei] +=
+                    sums[4*(mine + facei) + f]/magSf[facei];
+            }
+        }
+        for (label proci = 0; proci < nProcs; ++proci)
+        {
+            offset += counts[proci];
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::wallWear::add(pneuBend::coupling::DEMCore& core)
 {
-    const std::vector<pneuBend::dem::WallFaceWear> wear =
-        core.takeWallWear();
-    const std::uint64_t unmapped = core.unmappedWearContacts();
+    std::vector<pneuBend::dem::WallFaceWear> wear = core.takeWallWear();
+    std::uint64_t unmapped = core.unmappedWearContacts();
+    if (Pstream::parRun())
+    {
+        addDecomposed(wear, unmapped);
+        return;
+    }
     if (unmapped > unmappedReported_)
     {
         WarningInFunction

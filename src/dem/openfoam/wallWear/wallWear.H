@@ -19,6 +19,10 @@ Description
     With wallSurface bendGeometry or triSurface (coreSetup.H) each contact
     counts on the wall face nearest its point; a contact with no wall face
     within the search reach is reported in a warning (its wear is missing).
+    In a decomposed run every processor's core holds the wall faces of all
+    processors (a contact near a processor boundary records its wear on the
+    nearest face whoever owns it); the wear is summed over the processors
+    and each takes its own faces' share.
 
 Usage
     No keywords: the wall patches are the cloud's wallPatches.
@@ -35,6 +39,7 @@ SourceFiles
 #include "PtrList.H"
 
 #include <cstdint>
+#include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -43,6 +48,10 @@ namespace pneuBend
 namespace coupling
 {
     class DEMCore;
+}
+namespace dem
+{
+    struct WallFaceWear;
 }
 }
 
@@ -69,6 +78,21 @@ class wallWear
         //- Contacts without a wall face already reported
         std::uint64_t unmappedReported_;
 
+        //- Decomposed run: the faces of each wall patch from each
+        //  processor (the core holds every processor's wall faces, in
+        //  patch then processor order); empty in serial
+        List<labelList> globalFaceCounts_;
+
+
+    // Private Member Functions
+
+        //- add() of a decomposed run
+        void addDecomposed
+        (
+            const std::vector<pneuBend::dem::WallFaceWear>& wear,
+            std::uint64_t unmapped
+        );
+
 
 public:
 
@@ -84,8 +108,16 @@ public:
 
     // Member Functions
 
-        //- Adds the core's wall wear since the last call
+        //- Adds the core's wall wear since the last call (decomposed: the
+        //  sum over the processors of their wear on this one's faces)
         void add(pneuBend::coupling::DEMCore& core);
+
+        //- Decomposed run: how many faces of each wall patch each
+        //  processor gave the core (coreSetup::addGeometry)
+        void setGlobalFaceCounts(const List<labelList>& faceCounts)
+        {
+            globalFaceCounts_ = faceCounts;
+        }
 };
 
 

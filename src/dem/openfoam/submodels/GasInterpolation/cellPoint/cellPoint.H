@@ -109,6 +109,15 @@ public:
         );
 
         virtual void writeSummary() const;
+
+        //- Its last tetrahedron is of another processor's mesh
+        virtual void forget(const std::size_t id)
+        {
+            if (id < tetOfId_.size())
+            {
+                tetOfId_[id] = -1;
+            }
+        }
 };
 
 

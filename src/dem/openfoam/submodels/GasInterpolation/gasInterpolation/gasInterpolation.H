@@ -130,6 +130,11 @@ public:
             const std::vector<label>& cellOfId
         ) = 0;
 
+        //- A particle arrived from another processor (decomposed run):
+        //  whatever is kept of it here is stale
+        virtual void forget(const std::size_t)
+        {}
+
         //- Gas velocity at each particle at its last interpolation, by id
         const std::vector<vector>& gasVelocityOfId() const
         {

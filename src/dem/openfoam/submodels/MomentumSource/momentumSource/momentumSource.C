@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "momentumSource.H"
+#include "bytePacking.H"
 #include "dragModel.H"
 #include "demCoreBridge.H"
 #include "particleTracking.H"
@@ -92,6 +93,60 @@ void Foam::momentumSource::growById(const std::size_t id)
         startCellOfId_.resize(size, -1);
         freeOfId_.resize(size, 0);
     }
+}
+
+
+void Foam::momentumSource::pack
+(
+    const std::size_t id,
+    std::vector<char>& payload
+)
+{
+    using namespace bytePacking;
+    growById(id);
+    if (lastEvaluationOfId_.size() <= id)
+    {
+        const std::size_t size = max(id + 1, 2*lastEvaluationOfId_.size());
+        lastEvaluationOfId_.resize(size, -1);
+        integratedCoefficientOfId_.resize(size, 0);
+    }
+    for (direction k = 0; k < 3; ++k)
+    {
+        appendBytes(payload, double(bookedOfId_[id][k]));
+    }
+    appendBytes(payload, integratedCoefficientOfId_[id]);
+    appendBytes(payload, lastEvaluationOfId_[id]);
+    bookedOfId_[id] = Zero;
+    integratedCoefficientOfId_[id] = 0;
+    lastEvaluationOfId_[id] = -1;
+}
+
+
+void Foam::momentumSource::unpack
+(
+    const std::size_t id,
+    const char*& cursor,
+    const char* end
+)
+{
+    using namespace bytePacking;
+    growById(id);
+    if (lastEvaluationOfId_.size() <= id)
+    {
+        const std::size_t size = max(id + 1, 2*lastEvaluationOfId_.size());
+        lastEvaluationOfId_.resize(size, -1);
+        integratedCoefficientOfId_.resize(size, 0);
+    }
+    for (direction k = 0; k < 3; ++k)
+    {
+        double v = 0;
+        readBytes(cursor, end, v);
+        bookedOfId_[id][k] = v;
+    }
+    readBytes(cursor, end, integratedCoefficientOfId_[id]);
+    readBytes(cursor, end, lastEvaluationOfId_[id]);
+    startCellOfId_[id] = -1;
+    freeOfId_[id] = 0;
 }
 
 

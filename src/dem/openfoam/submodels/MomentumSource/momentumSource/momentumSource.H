@@ -313,6 +313,19 @@ public:
             );
 
 
+            //- A particle leaving for another processor (decomposed run):
+            //  appends its step's data (booked impulse, drag coefficient
+            //  integral, last evaluation time) and forgets them here
+            void pack(const std::size_t id, std::vector<char>& payload);
+
+            //- The same arriving: reads what pack() wrote
+            void unpack
+            (
+                const std::size_t id,
+                const char*& cursor,
+                const char* end
+            );
+
         // After the step, on the main thread
 
             //- Takes over the step's source

@@ -6,6 +6,7 @@
 #include "demCoreBridge.H"
 #include "volFields.H"
 #include "mathematicalConstants.H"
+#include "processorPolyPatch.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -13,13 +14,24 @@ Foam::particleTracking::particleTracking(const fvMesh& mesh)
 :
     mesh_(mesh),
     patchKind_(mesh.boundaryMesh().size(), 0),
+    patchToProc_(Pstream::nProcs(), -1),
     walkMoves_(0),
     injectionWalks_(0),
     lastNewParticleCell_(-1),
     globalSearches_(0),
     injectionSearches_(0),
     outsideKept_(0)
-{}
+{
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        const processorPolyPatch* ppp = isA<processorPolyPatch>(pp);
+        if (ppp)
+        {
+            patchKind_[pp.index()] = 3;
+            patchToProc_[ppp->neighbProcNo()] = pp.index();
+        }
+    }
+}
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -75,6 +87,7 @@ Foam::label Foam::particleTracking::walk(const point& x, label celli)
 void Foam::particleTracking::checkBoundary
 (
     const std::uint64_t id,
+    const std::size_t index,
     const point& x,
     const scalar r,
     const label celli
@@ -86,6 +99,8 @@ void Foam::particleTracking::checkBoundary
     const label nInternal = mesh_.nInternalFaces();
     scalar worst = 0;
     label exitPatch = -1;
+    scalar worstProcessor = 0;
+    label processorFace = -1;
     for (const label facei : mesh_.cells()[celli])
     {
         if (facei < nInternal)
@@ -100,12 +115,38 @@ void Foam::particleTracking::checkBoundary
         }
         // (boundary faces' area vectors point out of the mesh)
         const scalar behind = ((x - Cf[facei]) & Sf[facei])/mag(Sf[facei]);
+        if (kind == 3)
+        {
+            if (behind > worstProcessor)
+            {
+                worstProcessor = behind;
+                processorFace = facei;
+            }
+            continue;
+        }
         const scalar allowed = (kind == 1 ? r : 0);
         if (behind > allowed && behind - allowed > worst)
         {
             worst = behind - allowed;
             exitPatch = patchi;
         }
+    }
+    if (processorFace >= 0)
+    {
+        // Left for the neighbour processor (who decides about its walls)
+        const processorPolyPatch& pp =
+            refCast<const processorPolyPatch>
+            (
+                patches[patches.whichPatch(processorFace)]
+            );
+        departures_.push_back
+        (
+            departure
+            {
+                index, pp.neighbProcNo(), processorFace - pp.start()
+            }
+        );
+        return;
     }
     if (exitPatch >= 0)
     {
@@ -129,7 +170,13 @@ void Foam::particleTracking::setBoundaries
     const label inletPatch
 )
 {
-    patchKind_ = 0;
+    forAll(patchKind_, patchi)
+    {
+        if (patchKind_[patchi] != 3)
+        {
+            patchKind_[patchi] = 0;
+        }
+    }
     for (const label patchi : wallPatches)
     {
         patchKind_[patchi] = 1;
@@ -197,9 +244,52 @@ void Foam::particleTracking::locate
             const label celli = locate(position, cellOfId_[id]);
             cellOfId_[id] = celli;
             refreshed_[i] = true;
-            checkBoundary(ids[i], position, r[i], celli);
+            checkBoundary(ids[i], i, position, r[i], celli);
         }
     }
+}
+
+
+void Foam::particleTracking::locateNew
+(
+    const std::size_t n,
+    const std::uint64_t* ids,
+    const double* x,
+    const double* r,
+    const std::uint8_t* skip
+)
+{
+    locate(n, ids, x, r, skip, false);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        refreshed_[i] = !(skip && skip[i]);
+    }
+}
+
+
+void Foam::particleTracking::arrive
+(
+    const std::uint64_t id,
+    const point& x,
+    const label proc,
+    const label patchFace
+)
+{
+    const label patchi = proc < patchToProc_.size() ? patchToProc_[proc] : -1;
+    if (patchi < 0 || patchFace < 0 || patchFace >= mesh_.boundaryMesh()[patchi].size())
+    {
+        FatalErrorInFunction
+            << "A DEM particle (id " << label(id) << ") arrived from processor "
+            << proc << " through face " << patchFace << " of a processor"
+            << " patch this processor does not have" << abort(FatalError);
+    }
+    const std::size_t i = std::size_t(id);
+    if (cellOfId_.size() <= i)
+    {
+        cellOfId_.resize(max(i + 1, 2*cellOfId_.size()), -1);
+    }
+    const label start = mesh_.boundaryMesh()[patchi].faceCells()[patchFace];
+    cellOfId_[i] = walk(x, start);
 }
 
 

@@ -17,6 +17,12 @@ Description
     last cell.  Every case is counted and reported at the end of the run.
     A particle is never without a cell.
 
+    In a decomposed run the walk stops at the processor's boundary: a centre
+    beyond the plane of a processor patch face of its cell (the farthest
+    one) has left for the neighbour processor and is listed in departures()
+    with that face; the neighbour starts its walk in the face's cell on its
+    side (arrive()).
+
     The particles are located every interpolationInterval DEM sub-steps (the
     demCloud's drag callback), and at once when new; particles flying free
     over the gas step (multiRate) are skipped.
@@ -59,6 +65,14 @@ class particleTracking
 {
 public:
 
+    //- A particle found beyond a processor patch face (departures())
+    struct departure
+    {
+        std::size_t index;
+        label proc;
+        label patchFace;
+    };
+
     //- A particle found beyond a wall or inlet face (outside())
     struct outsideParticle
     {
@@ -77,8 +91,16 @@ private:
 
         const fvMesh& mesh_;
 
-        //- Kind of each patch: 0 other, 1 wall, 2 inlet (setBoundaries)
+        //- Kind of each patch: 0 other, 1 wall, 2 inlet (setBoundaries),
+        //  3 processor
         labelList patchKind_;
+
+        //- The particles (index, neighbour processor, face in the processor
+        //  patch) found beyond a processor face since clearDepartures()
+        std::vector<departure> departures_;
+
+        //- The processor patch towards each processor (-1: none)
+        labelList patchToProc_;
 
         //- The particles found outside since the last clearOutside()
         std::vector<outsideParticle> outside_;
@@ -107,10 +129,12 @@ private:
         label walk(const point& x, label celli);
 
         //- Lists particle id in outside_ if x, of radius r, lies beyond a
-        //  wall face of celli by more than r or beyond an inlet face
+        //  wall face of celli by more than r or beyond an inlet face, and
+        //  particle index in departures_ if beyond a processor face
         void checkBoundary
         (
             const std::uint64_t id,
+            const std::size_t index,
             const point& x,
             const scalar r,
             const label celli
@@ -147,6 +171,29 @@ public:
             outside_.clear();
         }
 
+        //- The particles found beyond a processor face by locate() since
+        //  the last clearDepartures()
+        const std::vector<departure>& departures() const
+        {
+            return departures_;
+        }
+
+        void clearDepartures()
+        {
+            departures_.clear();
+        }
+
+        //- A particle (id, centre x) arrived from processor proc through
+        //  face patchFace of the processor patch between the two: its cell
+        //  on this side by a walk from that face's cell
+        void arrive
+        (
+            const std::uint64_t id,
+            const point& x,
+            const label proc,
+            const label patchFace
+        );
+
         //- Cell of point x from the walk starting in celli (-1: a new
         //  particle; see Description)
         label locate(const point& x, label celli);
@@ -163,6 +210,18 @@ public:
             const double* r,
             const std::uint8_t* skip,
             const bool refreshAll
+        );
+
+        //- After the n particles were located in this DEM sub-step (and
+        //  reordered, added or removed since): locates the new ones and
+        //  marks every one not skipped as refreshed
+        void locateNew
+        (
+            const std::size_t n,
+            const std::uint64_t* ids,
+            const double* x,
+            const double* r,
+            const std::uint8_t* skip
         );
 
         //- Cell of each particle by DEM id (-1: none)

@@ -1,0 +1,215 @@
+/*---------------------------------------------------------------------------*\
+    pneuBend: CFD-DEM of dilute pneumatic conveying through pipe bends
+\*---------------------------------------------------------------------------*/
+
+// demCloud in a decomposed run (mpirun -np N pneuBendFoam -parallel): the
+// DEM core's decomposition callbacks (cloudDecomposition.H) and the
+// reductions of the cloud's per-processor results.
+
+#include "demCloud.H"
+#include "demCoreBridge.H"
+#include "cloudDecomposition.H"
+#include "cloudAnalysis.H"
+#include "bytePacking.H"
+#include "PstreamReduceOps.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::demCloud::decompose(const label inletPatch)
+{
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+    if (stepping_->concurrent())
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Entry 'concurrentDEM' in " << dict_.name() << ": a decomposed"
+            << " run (-parallel) steps the DEM on the main thread (its"
+            << " processor exchanges would meet the gas solve's MPI calls on"
+            << " another thread); set 'concurrentDEM off;' (allowed in"
+            << " parallel: off)" << exit(FatalIOError);
+    }
+    decomposition_.reset(new cloudDecomposition(mesh_, inletPatch));
+
+    pneuBend::coupling::DecompositionData data;
+    data.exchange = &decomposition_->exchange();
+    data.departures =
+        [this](std::vector<pneuBend::coupling::ParticleDeparture>& out)
+        {
+            findDepartures(out);
+        };
+    data.departing =
+        [this](std::size_t index, int, std::vector<char>& payload)
+        {
+            const std::uint64_t id = core_->ids()[index];
+            const auto face = departureFace_.find(id);
+            const label patchFace =
+                face == departureFace_.end() ? -1 : face->second;
+            if (face != departureFace_.end())
+            {
+                departureFace_.erase(face);
+            }
+            bytePacking::appendBytes(payload, patchFace);
+            source_->pack(std::size_t(id), payload);
+            const char analysed = analysis_ ? 1 : 0;
+            bytePacking::appendBytes(payload, analysed);
+            if (analysis_)
+            {
+                analysis_->pack(std::size_t(id), payload);
+            }
+            std::vector<label>& cellOfId = tracking_.cellOfId();
+            if (id < cellOfId.size())
+            {
+                cellOfId[id] = -1;
+            }
+        };
+    data.arrived =
+        [this]
+        (
+            std::size_t index, int fromRank, const char* payload,
+            std::size_t size
+        )
+        {
+            const char* cursor = payload;
+            const char* end = payload + size;
+            const std::uint64_t id = core_->ids()[index];
+            const double* x = core_->positions() + 3*index;
+            label patchFace = -1;
+            bytePacking::readBytes(cursor, end, patchFace);
+            tracking_.arrive(id, point(x[0], x[1], x[2]), fromRank, patchFace);
+            source_->unpack(std::size_t(id), cursor, end);
+            char analysed = 0;
+            bytePacking::readBytes(cursor, end, analysed);
+            if (analysed && analysis_)
+            {
+                analysis_->unpack(std::size_t(id), cursor, end);
+            }
+            interpolation_->forget(std::size_t(id));
+        };
+    const cloudDecomposition& decomposition = *decomposition_;
+    data.ghostRanks =
+        [&decomposition](const double* x, double reach, std::vector<int>& ranks)
+        {
+            decomposition.ghostRanks(x, reach, ranks);
+        };
+    data.injectionRank =
+        [&decomposition](const double* x)
+        {
+            return decomposition.injectionRank(x);
+        };
+    try
+    {
+        core_->setDecomposition(data);
+    }
+    catch (const pneuBend::coupling::CoreError& e)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "In " << dict_.name() << ": " << e.what() << " (parameter "
+            << e.parameter() << ")" << exit(FatalIOError);
+    }
+    Info<< "demCloud " << cloudName_ << ": decomposed over "
+        << Pstream::nProcs() << " processors ("
+        << decomposition_->processorFaceCount() << " processor faces); each"
+        << " owns the particles in its cells, with ghost copies of its"
+        << " neighbours' within contact reach" << endl;
+}
+
+
+void Foam::demCloud::findDepartures
+(
+    std::vector<pneuBend::coupling::ParticleDeparture>& departures
+)
+{
+    // Only at the sub-steps that locate the particles (the drag's refresh):
+    // the impulses so far into the cells held (as computeDrag does), then
+    // the walk, which stops at a processor face
+    locatedInStep_ = false;
+    if (!refreshGasVelocity_ || frozen_)
+    {
+        return;
+    }
+    const double start = runProfile::wallClock();
+    pneuBend::coupling::DEMCore& core = *core_;
+    const std::size_t n = core.size();
+    source_->book(core, tracking_.cellOfId(), nullptr);
+    tracking_.locate(n, core.ids(), core.positions(), core.radii(), nullptr, true);
+    locatedInStep_ = true;
+    for (const particleTracking::departure& d : tracking_.departures())
+    {
+        departures.push_back
+        (
+            pneuBend::coupling::ParticleDeparture{d.index, int(d.proc)}
+        );
+        departureFace_[core.ids()[d.index]] = d.patchFace;
+    }
+    transfersSinceReport_ += label(tracking_.departures().size());
+    tracking_.clearDepartures();
+    profile_.locateTime += runProfile::wallClock() - start;
+}
+
+
+void Foam::demCloud::reportDecomposition()
+{
+    if (!decomposition_)
+    {
+        return;
+    }
+    // Particles and ghosts per processor, the transfers and the load
+    // imbalance of the DEM and coupling since the last report
+    const label nProcs = Pstream::nProcs();
+    labelList particles(nProcs, Zero), ghosts(nProcs, Zero);
+    scalarList dem(nProcs, Zero);
+    particles[Pstream::myProcNo()] = label(core_->size());
+    ghosts[Pstream::myProcNo()] = label(core_->ghostCount());
+    dem[Pstream::myProcNo()] = profile_.totalWallTime - reportedWallTime_;
+    reportedWallTime_ = profile_.totalWallTime;
+    reduce(particles, sumOp<labelList>());
+    reduce(ghosts, sumOp<labelList>());
+    reduce(dem, sumOp<scalarList>());
+    const label transfers = returnReduce(transfersSinceReport_, sumOp<label>());
+    transfersSinceReport_ = 0;
+    const scalar meanTime = sum(dem)/nProcs;
+    Info<< "demCloud " << cloudName_ << " decomposition: particles per"
+        << " processor " << particles << ", ghosts " << ghosts << "; "
+        << transfers << " particles moved between processors since the last"
+        << " report; DEM and coupling wall time per processor " << dem
+        << " s (slowest/mean " << max(dem)/max(meanTime, VSMALL) << ")"
+        << endl;
+}
+
+
+pneuBend::dem::MassAccount Foam::demCloud::account() const
+{
+    pneuBend::dem::MassAccount a = core_->account();
+    if (Pstream::parRun())
+    {
+        // (counts as labels: exact to 2^31 particles per run)
+        labelList counts
+        ({
+            label(a.injectedCount), label(a.exitedCount), label(a.lostCount),
+            label(a.inletCount), label(a.inDomainCount)
+        });
+        scalarList masses
+        ({
+            a.injectedMass, a.exitedMass, a.lostMass, a.inletMass,
+            a.inDomainMass
+        });
+        reduce(counts, sumOp<labelList>());
+        reduce(masses, sumOp<scalarList>());
+        a.injectedCount = std::uint64_t(counts[0]);
+        a.exitedCount = std::uint64_t(counts[1]);
+        a.lostCount = std::uint64_t(counts[2]);
+        a.inletCount = std::uint64_t(counts[3]);
+        a.inDomainCount = std::uint64_t(counts[4]);
+        a.injectedMass = masses[0];
+        a.exitedMass = masses[1];
+        a.lostMass = masses[2];
+        a.inletMass = masses[3];
+        a.inDomainMass = masses[4];
+    }
+    return a;
+}
+
+
+// ************************************************************************* //

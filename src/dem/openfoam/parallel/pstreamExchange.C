@@ -1,0 +1,122 @@
+/*---------------------------------------------------------------------------*\
+    pneuBend: CFD-DEM of dilute pneumatic conveying through pipe bends
+\*---------------------------------------------------------------------------*/
+
+#include "pstreamExchange.H"
+#include "Pstream.H"
+#include "PstreamReduceOps.H"
+
+#include <algorithm>
+#include <limits>
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::pstreamExchange::pstreamExchange()
+:
+    sendSizes_(Pstream::nProcs(), 0),
+    receiveSizes_(Pstream::nProcs(), 0),
+    sendCounts_(Pstream::nProcs(), 0),
+    sendOffsets_(Pstream::nProcs(), 0),
+    receiveCounts_(Pstream::nProcs(), 0),
+    receiveOffsets_(Pstream::nProcs(), 0),
+    exchanges_(0),
+    bytesSent_(0)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+int Foam::pstreamExchange::rank() const
+{
+    return Pstream::myProcNo();
+}
+
+
+int Foam::pstreamExchange::processCount() const
+{
+    return Pstream::nProcs();
+}
+
+
+bool Foam::pstreamExchange::anyOf(bool flag)
+{
+    return returnReduce(flag, orOp<bool>());
+}
+
+
+double Foam::pstreamExchange::maxOf(double value)
+{
+    return returnReduce(value, maxOp<scalar>());
+}
+
+
+void Foam::pstreamExchange::exchangeBytes
+(
+    const std::vector<std::vector<char>>& send,
+    std::vector<std::vector<char>>& received
+)
+{
+    const label nProcs = Pstream::nProcs();
+    if (label(send.size()) != nProcs)
+    {
+        FatalErrorInFunction
+            << "Internal: " << send.size() << " send buffers for " << nProcs
+            << " processes" << abort(FatalError);
+    }
+    // The sizes first (all-to-all), then the bytes (all-to-all-v)
+    std::size_t total = 0;
+    for (label p = 0; p < nProcs; ++p)
+    {
+        if (send[p].size() > std::size_t(std::numeric_limits<int>::max()))
+        {
+            FatalErrorInFunction
+                << "A DEM exchange of " << send[p].size() << " bytes to"
+                << " processor " << p << " exceeds MPI's int count"
+                << exit(FatalError);
+        }
+        sendSizes_[p] = label(send[p].size());
+        total += send[p].size();
+    }
+    UPstream::allToAll(sendSizes_, receiveSizes_);
+
+    sendBuffer_.resize(std::max<std::size_t>(total, 1));
+    std::size_t offset = 0;
+    for (label p = 0; p < nProcs; ++p)
+    {
+        sendOffsets_[p] = int(offset);
+        sendCounts_[p] = int(send[p].size());
+        std::copy(send[p].begin(), send[p].end(), sendBuffer_.begin() + offset);
+        offset += send[p].size();
+    }
+    std::size_t receiveTotal = 0;
+    for (label p = 0; p < nProcs; ++p)
+    {
+        receiveOffsets_[p] = int(receiveTotal);
+        receiveCounts_[p] = int(receiveSizes_[p]);
+        receiveTotal += std::size_t(receiveSizes_[p]);
+    }
+    if (receiveTotal > std::size_t(std::numeric_limits<int>::max()))
+    {
+        FatalErrorInFunction
+            << "A DEM exchange of " << receiveTotal << " bytes exceeds MPI's"
+            << " int count" << exit(FatalError);
+    }
+    receiveBuffer_.resize(std::max<std::size_t>(receiveTotal, 1));
+    UPstream::allToAll
+    (
+        sendBuffer_.data(), sendCounts_, sendOffsets_,
+        receiveBuffer_.data(), receiveCounts_, receiveOffsets_
+    );
+
+    received.resize(nProcs);
+    for (label p = 0; p < nProcs; ++p)
+    {
+        const char* begin = receiveBuffer_.data() + receiveOffsets_[p];
+        received[p].assign(begin, begin + receiveCounts_[p]);
+    }
+    ++exchanges_;
+    bytesSent_ += double(total);
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,96 @@
+/*---------------------------------------------------------------------------*\
+    pneuBend: CFD-DEM of dilute pneumatic conveying through pipe bends
+-------------------------------------------------------------------------------
+Class
+    Foam::pstreamExchange
+
+Description
+    The DEM core's view of the processes of a parallel run
+    (pneuBend::coupling::ProcessExchange), over OpenFOAM's Pstream on the
+    world communicator: or- and max-reductions, and the exchange of byte
+    buffers between every pair of processes (one all-to-all of the sizes,
+    then one all-to-all-v of the bytes).
+
+    Every call is collective.  The DEM core calls it from the thread that
+    steps it (never beside another MPI call: a decomposed run is
+    sequential, concurrentDEM is refused).
+
+Usage
+    No keywords: demCloud builds it in a parallel run.
+
+SourceFiles
+    pstreamExchange.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef pstreamExchange_H
+#define pstreamExchange_H
+
+#include "demCoreBridge.H"
+#include "List.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class pstreamExchange Declaration
+\*---------------------------------------------------------------------------*/
+
+class pstreamExchange
+:
+    public pneuBend::coupling::ProcessExchange
+{
+    // Private Data
+
+        //- Buffers of exchangeBytes, kept between calls
+        labelList sendSizes_, receiveSizes_;
+        List<int> sendCounts_, sendOffsets_, receiveCounts_, receiveOffsets_;
+        std::vector<char> sendBuffer_, receiveBuffer_;
+
+        //- Calls and bytes sent since the start (for the run profile)
+        label exchanges_;
+        double bytesSent_;
+
+
+public:
+
+    // Constructors
+
+        pstreamExchange();
+
+
+    // Member Functions
+
+        int rank() const override;
+        int processCount() const override;
+        bool anyOf(bool flag) override;
+        double maxOf(double value) override;
+        void exchangeBytes
+        (
+            const std::vector<std::vector<char>>& send,
+            std::vector<std::vector<char>>& received
+        ) override;
+
+        label exchanges() const
+        {
+            return exchanges_;
+        }
+
+        double bytesSent() const
+        {
+            return bytesSent_;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,66 @@
+# label: coupled
+# timeout: 300
+#------------------------------------------------------------------------------
+# A decomposed case with a cloud runs with it: base case A (coarse, 20 gas
+# steps, particles injected from t = 0) decomposed over 2 processors
+# (hierarchical along the pipe) and run with `mpirun -np 2 pneuBendFoam
+# -parallel` says it is decomposed, injects and carries the particles
+# (decomposePar copies no dictionary into processor*/constant: the solver
+# reads the root case's constant/cloudProperties, and once took its absence
+# for a gas-only case).  Every processor writes its particles (lagrangian
+# fields and DEM state), and reconstructPar -lagrangian gathers them.
+# A setting the decomposed DEM does not support stops the run with a
+# message naming the entry (concurrentDEM; multiRate), never silently.
+# The same case without constant/cloudProperties runs the gas alone.
+#------------------------------------------------------------------------------
+. "$PNEUBEND_DIR/tests/cases/coupled_functions"
+fail() { echo "FAIL: $*"; exit 1; }
+command -v mpirun > /dev/null || { echo "SKIP: no mpirun"; exit 77; }
+coupledCase 4e-3 4e-3
+foamDictionary -entry multiRate -set off constant/cloudProperties > /dev/null
+cat > system/decomposeParDict <<'DICT'
+FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
+numberOfSubdomains 2;
+method          hierarchical;
+coeffs          { n (2 1 1); order xyz; }
+DICT
+decomposePar > log.decomposePar 2>&1 || { tail log.decomposePar; exit 1; }
+[ ! -f processor0/constant/cloudProperties ] \
+    || fail "decomposePar copied cloudProperties: the test no longer tests the root case's dictionary"
+
+mpi=(mpirun --allow-run-as-root --oversubscribe -np 2)
+"${mpi[@]}" pneuBendFoam -parallel > log.parallel 2>&1 \
+    || { tail -30 log.parallel; fail "the decomposed run with its cloud"; }
+grep -q "decomposed over 2 processors" log.parallel || fail "the run did not say it is decomposed"
+grep -q "single-phase gas" log.parallel && fail "the decomposed case ran as a single-phase gas"
+injected=$(grep -o '[0-9]* injected, ' log.parallel | tail -1 | cut -d' ' -f1)
+[ "${injected:-0}" -gt 0 ] || fail "no particle injected in the decomposed run"
+echo "decomposed run: $injected particles injected ($(grep -c '^Time = ' log.parallel) gas steps)"
+for p in 0 1; do
+    [ -f "processor$p/0.004/uniform/demState" ] || fail "processor$p wrote no DEM state"
+done
+reconstructPar -lagrangian -latestTime > log.reconstructPar 2>&1 || { tail log.reconstructPar; fail "reconstructPar -lagrangian"; }
+n=$(sed -n '/^[0-9][0-9]*$/{p;q}' 0.004/lagrangian/demCloud/origId 2>/dev/null)
+inDomain=$(grep -o '[0-9]* in domain' log.parallel | tail -1 | cut -d' ' -f1)
+[ "${n:-x}" = "$inDomain" ] || fail "reconstructPar -lagrangian: ${n:-no} particles, the run had $inDomain"
+echo "reconstructPar -lagrangian: $n particles, as in the domain"
+
+# Not supported decomposed: stops with the entry named
+for setting in "concurrentDEM on" "multiRate on"; do
+    set -- $setting
+    cp constant/cloudProperties constant/cloudProperties.orig
+    foamDictionary -entry "$1" -set "$2" constant/cloudProperties > /dev/null
+    if "${mpi[@]}" pneuBendFoam -parallel > "log.$1" 2>&1; then
+        fail "$1 $2 ran decomposed"
+    fi
+    grep -q "$1" "log.$1" || { tail "log.$1"; fail "the stop does not name '$1'"; }
+    echo "$1 $2: stopped naming the entry"
+    mv constant/cloudProperties.orig constant/cloudProperties
+done
+
+mv constant/cloudProperties constant/cloudProperties.off
+"${mpi[@]}" pneuBendFoam -parallel > log.gasAlone 2>&1 \
+    || { tail -20 log.gasAlone; fail "the gas alone did not run decomposed"; }
+grep -q "single-phase gas" log.gasAlone || fail "the gas-alone run did not say so"
+echo "without constant/cloudProperties: the gas alone ran decomposed"
+echo PASS
