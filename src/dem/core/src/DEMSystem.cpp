@@ -99,9 +99,11 @@ ParticleId DEMSystem::addParticleInternal(const ParticleInit& init, bool duringS
     }
     if (init.radius + settings_.skin > wallGridReach_) wallGridReach_ = 0.0;
     // Append to the live lists when possible (no pending rebuild, indices unchanged).
-    const bool canAppend = !needsRebuild_ && !historiesCaptured_ && particles_.ghostCount() == 0 &&
+    // (Decomposed: never; the new particle must reach the other processes as a ghost.)
+    const bool canAppend = !needsRebuild_ && !historiesCaptured_ && particles_.ghostCount() == 0 && !decomposition_ &&
                            wallGridReach_ > 0.0 && wallContacts_.hasRowsFor(particles_.ownedCount());
     if (!canAppend) captureHistories();
+    if (particles_.ghostCount() != 0) dropGhosts();
     const ParticleId id = nextId_++;
     const std::size_t index =
         particles_.addOwned(id, init, materials_.particleMaterial(init.material).density);
@@ -237,16 +239,22 @@ void DEMSystem::spatialSort()
     activeListStale_ = true;
 }
 
+void DEMSystem::countRebuildAndSort()
+{
+    ++rebuildCounter_;
+    if (settings_.spatialSortInterval > 0 &&
+        rebuildCounter_ % static_cast<std::uint64_t>(settings_.spatialSortInterval) == 0 &&
+        particles_.ghostCount() == 0) {
+        spatialSort();
+    }
+}
+
 void DEMSystem::rebuildNeighbours(bool fromReferencePositions, std::size_t appendedCount)
 {
     captureHistories();
     if (!fromReferencePositions) {
-        ++rebuildCounter_;
-        if (settings_.spatialSortInterval > 0 &&
-            rebuildCounter_ % static_cast<std::uint64_t>(settings_.spatialSortInterval) == 0 &&
-            particles_.ghostCount() == 0) {
-            spatialSort();
-        }
+        // (Decomposed: counted and sorted before the ghosts were sent, beginDecomposedRebuild.)
+        if (!decomposition_) countRebuildAndSort();
         std::copy(particles_.position.begin(), particles_.position.end(), particles_.referencePosition.begin());
         appendedCount = 0;
     }
@@ -309,6 +317,7 @@ double DEMSystem::drift(double dt)
 void DEMSystem::removeParticle(std::size_t index, int outlet, const std::string& reason)
 {
     captureHistories();
+    if (particles_.ghostCount() != 0) dropGhosts();
     RemovedParticle record;
     record.id = particles_.id[index];
     copyToArray(particles_.position[index], record.position);
@@ -424,6 +433,10 @@ void DEMSystem::injectParticles(double dt)
 void DEMSystem::step(double dt)
 {
     requirePositive("timeStep", dt);
+    if (decomposition_) {
+        stepDecomposed(dt);
+        return;
+    }
     prepare();
     ensureForces();
     const double halfStep = 0.5 * dt;
@@ -471,7 +484,15 @@ void DEMSystem::step(double dt)
 void DEMSystem::ensureForces()
 {
     if (forcesValid_) return;
-    {
+    if (decomposition_) {
+        // Collective: forcesValid_ is false on every process at once (the first step,
+        // addParticle on one process and skipParticleId on the others, readState)
+        ScopedPhaseTimer timer(profile_.neighbourSearch);
+        decomposition_->departures.clear();
+        beginDecomposedRebuild();
+        ensureWallGrid(maxParticleRadius());
+        rebuildNeighbours(false);
+    } else {
         ScopedPhaseTimer timer(profile_.neighbourSearch);
         removeLeavers();
         if (needsRebuild_) rebuildNeighbours(false);
@@ -740,9 +761,9 @@ StateDiagnosis DEMSystem::checkState() const
         problem(std::to_string(account_.lostCount) + " particle(s) lost (penetrated a wall or left the walls' box)");
     }
     const MassAccount account = massAccount();
-    const double balance =
-        account.injectedMass - account.inDomainMass - account.exitedMass - account.inletMass - account.lostMass;
-    if (std::abs(balance) > 1e-9 * std::max(account.injectedMass, 1e-30)) {
+    const double balance = account.injectedMass + account.arrivedMass - account.inDomainMass - account.exitedMass -
+                           account.inletMass - account.lostMass - account.departedMass;
+    if (std::abs(balance) > 1e-9 * std::max(account.injectedMass + account.arrivedMass, 1e-30)) {
         problem("mass balance mismatch " + std::to_string(balance) + " kg");
     }
     return diagnosis;

@@ -49,6 +49,8 @@ void DEMSystem::writeState(std::ostream& out) const
     out << "account " << account_.injectedCount << ' ' << account_.injectedMass << ' ' << account_.exitedCount << ' '
         << account_.exitedMass << ' ' << account_.lostCount << ' ' << account_.lostMass << '\n';
     out << "inlet " << account_.inletCount << ' ' << account_.inletMass << '\n';
+    out << "migration " << account_.arrivedCount << ' ' << account_.arrivedMass << ' ' << account_.departedCount << ' '
+        << account_.departedMass << '\n';
     out << "outlets " << outlets_.size() << '\n';
     for (const Outlet& outlet : outlets_) out << outlet.exitedCount << ' ' << outlet.exitedMass << '\n';
     const ParticleStore& p = particles_;
@@ -82,6 +84,7 @@ void DEMSystem::writeState(std::ostream& out) const
     }
     out << "injectors " << injectors_.size() << '\n';
     for (const auto& injector : injectors_) injector->writeState(out);
+    writeDecompositionState(out);
     out << "end\n";
     out.precision(oldPrecision);
 }
@@ -111,6 +114,12 @@ void DEMSystem::readState(std::istream& in)
     account_.inletMass = 0.0;
     if (keyword == "inlet") {
         in >> account_.inletCount >> account_.inletMass;
+        in >> keyword;
+    }
+    account_.arrivedCount = account_.departedCount = 0;
+    account_.arrivedMass = account_.departedMass = 0.0;
+    if (keyword == "migration") {  // (optional as well)
+        in >> account_.arrivedCount >> account_.arrivedMass >> account_.departedCount >> account_.departedMass;
         in >> keyword;
     }
     if (!in || keyword != "outlets") {
@@ -168,7 +177,20 @@ void DEMSystem::readState(std::istream& in)
         throw std::runtime_error("DEMSystem::readState: injector count differs from the configuration");
     }
     for (auto& injector : injectors_) injector->readState(in);
-    expectKeyword(in, "end");
+    in >> keyword;
+    const bool decomposedState = keyword == "decomposition";
+    if (decomposedState != decomposed()) {
+        throw std::runtime_error(decomposedState
+                                     ? "DEMSystem::readState: the state is one process's of a decomposed run "
+                                       "(merge the processes' states, DecomposedState.hpp, or setDecomposition first)"
+                                     : "DEMSystem::readState: a serial state in a decomposed run (split it, "
+                                       "DecomposedState.hpp)");
+    }
+    if (decomposedState) {
+        readDecompositionState(in);
+        in >> keyword;
+    }
+    if (!in || keyword != "end") throw std::runtime_error("DEMSystem::readState: expected 'end', got '" + keyword + "'");
     largestRadius_ = std::max(largestRadius_, largestRadius);
     const bool pendingRebuild = needsRebuild_;
     wallGridReach_ = 0.0;
@@ -176,8 +198,15 @@ void DEMSystem::readState(std::istream& in)
     // Rebuild the lists exactly as the writing run had them (from referencePosition).
     pendingHistories_ = histories;
     historiesCaptured_ = true;
-    rebuildNeighbours(true, appendedSinceBuild);
-    needsRebuild_ = pendingRebuild;
+    if (decomposedState) restoreGhosts();
+    if (decomposedState && !decomposition_->ghostListsValid) {
+        // The writing process had dropped its ghosts (a removal after its last rebuild): its
+        // next step rebuilds, with the histories kept pending until then
+        needsRebuild_ = true;
+    } else {
+        rebuildNeighbours(true, appendedSinceBuild);
+        needsRebuild_ = pendingRebuild;
+    }
     removed_.clear();
     wallContacts_.penetratedParticles().clear();
     recorder_.statistics().reset();

@@ -131,10 +131,14 @@ void NeighbourList::buildPairs(const ParticleStore& particles, std::size_t index
         nextInCell_[k] = cellHead_[static_cast<std::size_t>(cell)];
         cellHead_[static_cast<std::size_t>(cell)] = static_cast<std::int64_t>(k);
     }
-    // CSR rows: a particle that is not binned owns an empty row
+    // CSR rows: a particle that is not binned owns an empty row, and so does a ghost
+    // (binned_ ascends, the ghosts come last): a ghost-ghost pair is another process's
+    // contact, the owned-ghost pairs are in the owned particle's row
+    const std::size_t ownedCount = particles.ownedCount();
     std::size_t row = 0;
     for (const std::uint32_t owner : binned_) {
         const std::size_t i = owner;
+        if (i >= ownedCount) break;
         while (row <= i) firstPairOfParticle_[row++] = pairs_.size();
         const std::int64_t cell = cellOfParticle_[i];
         const std::int64_t cx = cell % nx;

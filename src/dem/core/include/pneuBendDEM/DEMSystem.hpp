@@ -49,6 +49,7 @@
 #include "pneuBendDEM/ContactModel.hpp"
 #include "pneuBendDEM/ContactRecorder.hpp"
 #include "pneuBendDEM/ContactStatistics.hpp"
+#include "pneuBendDEM/DomainExchange.hpp"
 #include "pneuBendDEM/FreeFlight.hpp"
 #include "pneuBendDEM/Injector.hpp"
 #include "pneuBendDEM/MaterialPairTable.hpp"
@@ -183,6 +184,16 @@ public:
     /// Particles flying free in the current (or last) outer step.
     std::size_t freeFlightCount() const { return freeFlightCount_; }
 
+    // ---- decomposed runs (DomainExchange.hpp; the decomposed step in the header comment) ----
+    /// Makes this system one process of a decomposed run: before the first step (and
+    /// before readState of a decomposed state); every callback set; multi-rate stepping off
+    /// (InvalidParameter otherwise). From then on step(), run() and readState() are collective.
+    void setDecomposition(DecompositionCallbacks callbacks);
+    bool decomposed() const { return decomposition_ != nullptr; }
+    /// Advances the id counter without adding a particle: a manual particle another process
+    /// adds (every process calls addParticle or this, in the same order, so ids stay global).
+    ParticleId skipParticleId();
+
     // ---- state and diagnostics ----
     ParticleStore& particles() { return particles_; }
     const ParticleStore& particles() const { return particles_; }
@@ -227,10 +238,50 @@ public:
 
     /// Full dynamic state at full precision (particles, contact histories, injector RNGs
     /// and accumulators, account, time). readState requires the same configuration.
+    /// Decomposed: each process writes its own (its owned particles, the histories of pairs
+    /// with an owned member, the replicated injector states, its account and the ghosts it
+    /// sends) and reads its own (collective: the ghosts are sent again); DecomposedState.hpp
+    /// merges the processes' states into a serial one and splits a serial one.
     void writeState(std::ostream& out) const;
     void readState(std::istream& in);
 
 private:
+    /// A decomposed run's callbacks and the reused buffers of its exchanges.
+    struct Decomposition {
+        DecompositionCallbacks callbacks;
+        int rank = 0;
+        int processCount = 1;
+        std::vector<Departure> departures;
+        std::vector<std::pair<ParticleId, int>> departingIds;   // (id, rank), sorted by id
+        std::vector<std::vector<char>> send, received;          // per rank
+        std::vector<std::vector<PairHistory>> historiesTo;      // migrating histories per rank
+        std::vector<PairHistory> receivedHistories;
+        std::vector<std::pair<ParticleId, ParticleId>> historyKeys;
+        std::vector<std::vector<std::uint32_t>> ghostSends;     // owned indices sent to each rank
+        std::vector<std::size_t> ghostStart, ghostCount;        // the ghosts received from each rank
+        bool ghostListsValid = false;  // ghostSends/ghostStart describe the ghosts present
+        std::vector<int> ranks;
+        std::vector<char> payload;
+        std::vector<ParticleInit> created;  // the step's injected particles, all processes
+    };
+    void stepDecomposed(double dt);
+    /// Ghosts dropped before the owned particles change (histories captured first).
+    void dropGhosts();
+    /// The collective part of a decomposed rebuild up to the lists: ghosts dropped,
+    /// leavers removed, departures migrated, r_max made global, the sort, ghosts sent.
+    void beginDecomposedRebuild();
+    void migrateDepartures();
+    void sendGhosts();
+    void receiveGhosts();
+    void refreshGhosts();
+    /// Every injector on every process; true if any particle was created (globally).
+    bool injectDecomposed(double dt);
+    void addCreatedParticles();
+    void countRebuildAndSort();
+    void writeDecompositionState(std::ostream& out) const;
+    void readDecompositionState(std::istream& in);
+    /// readState: the ghosts sent again as at the writing run's last rebuild (collective).
+    void restoreGhosts();
     void prepare();
     void ensureWallGrid(double maxRadius);
     /// The facets of the contacts (walls_ or triangulatedSurface_).
@@ -336,6 +387,7 @@ private:
     double largestRadius_ = 0.0;  // largest radius ever added or injectable (conservative)
     Vec3 wallBoxLower_ = Vec3::Constant(-infinity);
     Vec3 wallBoxUpper_ = Vec3::Constant(infinity);
+    std::unique_ptr<Decomposition> decomposition_;  // null: a serial run
 };
 
 } // namespace dem

@@ -3,7 +3,8 @@
 //
 // build() bins the particles' referencePosition (set to the current position by the
 // caller before a normal rebuild) into cubic cells of edge >= 2 r_max + skin and stores
-// every pair (i < j) with |x_i - x_j| < r_i + r_j + skin. The list stays valid until a
+// every pair (i < j) with |x_i - x_j| < r_i + r_j + skin, except ghost-ghost pairs (both
+// indices >= ownedCount(): another process computes them). The list stays valid until a
 // particle has moved more than skin/2 from its referencePosition (the caller checks that
 // and rebuilds). Each pair carries its tangential contact history; a rebuild transfers
 // the history of pairs in contact by particle id, so it survives reordering.

@@ -12,6 +12,11 @@
 // the ContactRecorder (contact point x_i - l_i n).
 // Off (ContactModelSettings::particleParticleContacts false) the particles pass through
 // each other.
+// Decomposed runs (DomainExchange.hpp): a pair of an owned particle i and a ghost j (index
+// >= ownedCount; the list holds no ghost-ghost pair) is computed by both processes, each
+// for its own particle (the force on the ghost is discarded). So that sums over the
+// processes equal a serial run, its Hertz energy counts half on each side and it is
+// recorded only where the owned member has the smaller id.
 
 #include "pneuBendDEM/ContactLaw.hpp"
 #include "pneuBendDEM/ContactRecorder.hpp"
@@ -64,6 +69,7 @@ void PairContacts::computeForces(ParticleStore& particles, NeighbourList& neighb
     auto& force = particles.contactForce;
     auto& torque = particles.contactTorque;
     auto& rollingTorque = particles.rollingTorqueMagnitude;
+    const std::size_t ownedCount = particles.ownedCount();
     double elastic = 0.0;
     double maxRatio = maxOverlapRatio;
     for (ParticlePair& pair : neighbours.pairs()) {
@@ -113,11 +119,14 @@ void PairContacts::computeForces(ParticleStore& particles, NeighbourList& neighb
             rollingTorque[i] += rollingForce * leverI;
             rollingTorque[j] += rollingForce * leverJ;
         }
-        elastic += 0.4 * contact.elasticNormalForce * overlap;
+        const bool withGhost = j >= ownedCount;
+        elastic += (withGhost ? 0.2 : 0.4) * contact.elasticNormalForce * overlap;
         maxRatio = std::max(maxRatio, overlap / std::min(r[i], r[j]));
         if constexpr (record) {
-            recorder.recordContact<false>(x[i] - leverI * normal, normal, -1, particles.id[i], particles.id[j],
-                                          contact.normalForce, contact.tangentialForce, normalVelocity, onset);
+            if (!withGhost || particles.id[i] < particles.id[j]) {
+                recorder.recordContact<false>(x[i] - leverI * normal, normal, -1, particles.id[i], particles.id[j],
+                                              contact.normalForce, contact.tangentialForce, normalVelocity, onset);
+            }
         }
     }
     elasticEnergy += elastic;

@@ -41,12 +41,17 @@ struct RemovedParticle {
     std::string reason;  ///< "outlet <name>", "penetrated wall", "left wall bounding box", or the coupling's
 };
 
-/// The running account of particles and mass. injectedMass == inDomainMass + exitedMass
-/// + inletMass + lostMass to round-off; lost must stay zero in a sane run. `inlet`: the
-/// particles that left back through the injection patch (removed, not lost).
+/// The running account of particles and mass. injectedMass + arrivedMass == inDomainMass
+/// + exitedMass + inletMass + lostMass + departedMass to round-off; lost must stay zero in
+/// a sane run. `inlet`: the particles that left back through the injection patch
+/// (removed, not lost). `arrived`/`departed`: a decomposed run's migrations from/to the
+/// other processes (zero in a serial run; summed over the processes they cancel, and the
+/// sums of the other entries are the serial run's).
 struct MassAccount {
     std::uint64_t injectedCount = 0, exitedCount = 0, lostCount = 0, inletCount = 0;
     double injectedMass = 0.0, exitedMass = 0.0, lostMass = 0.0, inletMass = 0.0;  ///< [kg]
+    std::uint64_t arrivedCount = 0, departedCount = 0;
+    double arrivedMass = 0.0, departedMass = 0.0;  ///< [kg]
     std::uint64_t inDomainCount = 0;
     double inDomainMass = 0.0;  ///< [kg]
 };
