@@ -17,9 +17,9 @@
 # position within 1e-9 m and velocity within 1e-7 m/s (the gas is solved
 # to 1e-13 here, so the runs differ by round-off in the order of the
 # sums, which a chaotic granular flow amplifies but not to 1e-9 in 100
-# steps), the same injected/exited/lost counts, the mass balance closed on
+# steps; laminar gas, see below), the same injected/exited/lost counts, the mass balance closed on
 # every processor and in total; particles did move between processors.
-# Then reconstructPar -lagrangian gives the serial run's particles.
+# The processors' states are compared, not a reconstruction.
 #------------------------------------------------------------------------------
 set -o pipefail
 . "$PNEUBEND_DIR/tests/cases/coupled_functions"
@@ -28,8 +28,14 @@ command -v mpirun > /dev/null || { echo "SKIP: no mpirun"; exit 77; }
 
 mkdir serial && cd serial || exit 1
 coupledCase 0.02 0.02 || exit 1
-# Full-precision output; the gas solved to round-off (the decomposed and
-# the serial linear solvers then agree far below the test's tolerance)
+# Full-precision output; the gas laminar and solved to round-off (the
+# decomposed and the serial linear solvers then agree to 7e-11 m/s in U
+# after 10 steps).  With k-epsilon and wall functions the decomposed gas of
+# OpenFOAM v1912 alone (no cloud) differs from the serial one by up to
+# 1 % in k, epsilon and p_rgh in the bend's wall cells after 10 steps (found
+# here, open: benchmarks/coupledRun/README.md), which would swamp the
+# particles' agreement; the cloud's own decomposition is what this tests
+sed -i 's/^simulationType .*/simulationType laminar;/' constant/turbulenceProperties
 foamDictionary -entry writePrecision -set 17 system/controlDict > /dev/null
 foamDictionary -entry writeFormat -set ascii system/controlDict > /dev/null
 for s in p_rgh p_rghFinal; do

@@ -8,7 +8,7 @@
 # (decomposePar copies no dictionary into processor*/constant: the solver
 # reads the root case's constant/cloudProperties, and once took its absence
 # for a gas-only case).  Every processor writes its particles (lagrangian
-# fields and DEM state), and reconstructPar -lagrangian gathers them.
+# fields and DEM state), and reconstructPar (which reconstructs the lagrangian fields with the gas fields in v1912; it has no -lagrangian option) gathers them.
 # A setting the decomposed DEM does not support stops the run with a
 # message naming the entry (concurrentDEM; multiRate), never silently.
 # The same case without constant/cloudProperties runs the gas alone.
@@ -39,11 +39,11 @@ echo "decomposed run: $injected particles injected ($(grep -c '^Time = ' log.par
 for p in 0 1; do
     [ -f "processor$p/0.004/uniform/demState" ] || fail "processor$p wrote no DEM state"
 done
-reconstructPar -lagrangian -latestTime > log.reconstructPar 2>&1 || { tail log.reconstructPar; fail "reconstructPar -lagrangian"; }
+reconstructPar -latestTime > log.reconstructPar 2>&1 || { tail log.reconstructPar; fail "reconstructPar"; }
 n=$(sed -n '/^[0-9][0-9]*$/{p;q}' 0.004/lagrangian/demCloud/origId 2>/dev/null)
-inDomain=$(grep -o '[0-9]* in domain' log.parallel | tail -1 | cut -d' ' -f1)
-[ "${n:-x}" = "$inDomain" ] || fail "reconstructPar -lagrangian: ${n:-no} particles, the run had $inDomain"
-echo "reconstructPar -lagrangian: $n particles, as in the domain"
+inDomain=$(grep -o ': [0-9]* in domain' log.parallel | tail -1 | awk '{print $2}')
+[ "${n:-x}" = "$inDomain" ] || fail "reconstructPar (fields and lagrangian): ${n:-no} particles, the run had $inDomain"
+echo "reconstructPar (fields and lagrangian): $n particles, as in the domain"
 
 # Not supported decomposed: stops with the entry named
 for setting in "concurrentDEM on" "multiRate on"; do
