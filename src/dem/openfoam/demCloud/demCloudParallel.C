@@ -87,11 +87,18 @@ void Foam::demCloud::decompose(const label inletPatch)
             }
             interpolation_->forget(std::size_t(id));
         };
+    // The particles are located (and leave) every interpolationInterval
+    // sub-steps: in between a centre may stray past its processor's cells
+    // by the distance it covers, bounded by twice maxImpactSpeed per
+    // sub-step (the guard's bound on the speeds): the ghost reach covers it
     const cloudDecomposition& decomposition = *decomposition_;
+    const double stray =
+        (interpolationInterval_ - 1)*timeStep_*2*maxImpactSpeed_;
     data.ghostRanks =
-        [&decomposition](const double* x, double reach, std::vector<int>& ranks)
+        [&decomposition, stray]
+        (const double* x, double reach, std::vector<int>& ranks)
         {
-            decomposition.ghostRanks(x, reach, ranks);
+            decomposition.ghostRanks(x, reach + stray, ranks);
         };
     data.injectionRank =
         [&decomposition](const double* x)
