@@ -213,6 +213,23 @@ struct DecompositionData
 };
 
 
+//- The DEM states (DEMCore::writeState text) of the processors of a
+//  decomposed run merged into one serial state
+//  (pneuBendDEM/DecomposedState.hpp)
+std::string mergeDecomposedStates(const std::vector<std::string>& states);
+
+//- A serial state split into processCount states: each particle to
+//  ownerRank(id, position); particleDensity[m] of each particle material
+std::vector<std::string> splitSerialState
+(
+    const std::string& state,
+    int processCount,
+    const std::function<int(std::uint64_t id, const double* position)>&
+        ownerRank,
+    const std::vector<double>& particleDensity
+);
+
+
 class DEMCore
 {
     struct Impl;

@@ -5,6 +5,7 @@
 
 #include "pneuBendDEM/DEMSystem.hpp"
 #include "pneuBendDEM/DomainExchange.hpp"
+#include "pneuBendDEM/DecomposedState.hpp"
 #include "pneuBendDEM/ParticleFile.hpp"
 #include "pneuBendDEM/ContactFormulas.hpp"
 #include "pneuBendDEM/StlFile.hpp"
@@ -121,6 +122,35 @@ struct DEMCore::Impl
         }
     }
 };
+
+
+std::string mergeDecomposedStates(const std::vector<std::string>& states)
+{
+    return guarded([&]() { return dem::mergeDecomposedStates(states); });
+}
+
+
+std::vector<std::string> splitSerialState
+(
+    const std::string& state,
+    int processCount,
+    const std::function<int(std::uint64_t id, const double* position)>&
+        ownerRank,
+    const std::vector<double>& particleDensity
+)
+{
+    return guarded([&]() {
+        return dem::splitSerialState
+        (
+            state, processCount,
+            [&ownerRank](dem::ParticleId id, const Vec3& x)
+            {
+                return ownerRank(std::uint64_t(id), x.data());
+            },
+            particleDensity
+        );
+    });
+}
 
 
 DEMCore::DEMCore(const CoreSettings& s)

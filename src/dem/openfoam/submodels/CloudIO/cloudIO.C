@@ -134,9 +134,16 @@ void Foam::cloudIO::checkMatch
     {
         return;
     }
-    for (const word& field : wordList({"positions", "origId", "d", "U", "omega"}))
+    // (the positions: v1912's barycentric coordinates, and the legacy
+    // positions the cloud writes beside them; decomposePar and
+    // reconstructPar write the coordinates only)
+    for (const word& field : wordList({"coordinates", "origId", "d", "U", "omega"}))
     {
-        if (!isFile(lagrangianDir/field))
+        if
+        (
+            !isFile(lagrangianDir/field)
+         && !(field == "coordinates" && isFile(lagrangianDir/"positions"))
+        )
         {
             FatalErrorInFunction
                 << "Restart from time " << runTime.timeName() << ": the"
@@ -225,7 +232,18 @@ void Foam::cloudIO::readState
         FatalErrorInFunction
             << "Cannot read the DEM state " << coreState << ": " << e.what()
             << nl << "    (the case configuration must be the one that wrote"
-            << " it)" << exit(FatalError);
+            << " it"
+            << (
+                   Pstream::parRun()
+                 ? word
+                   (
+                       "; a decomposed case's states are split with"
+                       " pneuBendDEMState -decompose -time "
+                     + mesh_.time().timeName() + " after decomposePar"
+                   )
+                 : word()
+               )
+            << ")" << exit(FatalError);
     }
 
     const fileName adapterState = dir/"demCloudState";
