@@ -675,11 +675,12 @@ void Foam::coreSetup::addGeometry
 {
     const polyBoundaryMesh& patches = mesh.boundaryMesh();
     // (decomposed: the faces of every processor)
-    const auto faces = [&](const polyPatch& pp, labelList& counts)
+    const auto faces =
+        [&](const polyPatch& pp, labelList& counts, const bool serialOrder)
     {
         if (Pstream::parRun())
         {
-            return cloudDecomposition::globalFaces(pp, counts);
+            return cloudDecomposition::globalFaces(pp, counts, serialOrder);
         }
         counts = labelList(1, pp.size());
         return patchFaces(pp);
@@ -689,18 +690,21 @@ void Foam::coreSetup::addGeometry
     {
         forAll(wallPatches, k)
         {
-            core.addWalls(faces(patches[wallPatches[k]], wallFaceCounts[k]));
+            core.addWalls
+            (
+                faces(patches[wallPatches[k]], wallFaceCounts[k], false)
+            );
         }
         addWallSurface(core, mesh, dict);
         labelList counts;
         for (const word& name : outletNames)
         {
             const label patchi = patchIndex(mesh, dict, "outlets", name);
-            core.addOutlet(name, faces(patches[patchi], counts));
+            core.addOutlet(name, faces(patches[patchi], counts, false));
         }
         core.addInjector
         (
-            "injection", injection, faces(patches[inletPatch], counts)
+            "injection", injection, faces(patches[inletPatch], counts, true)
         );
     }
     catch (const pneuBend::coupling::CoreError& e)
@@ -756,7 +760,19 @@ void Foam::coreSetup::addManualInjection
                     file,
                     [&mesh](const double* x)
                     {
-                        return mesh.findCell(point(x[0], x[1], x[2])) >= 0;
+                        // One owner: the lowest rank with a cell holding x (a
+                        // point on a processor face is in the cells of both;
+                        // one outside every cell goes to the master, which
+                        // reports it lost as a serial run does); the file's
+                        // order is the same on every processor
+                        const bool found =
+                            mesh.findCell(point(x[0], x[1], x[2])) >= 0;
+                        label owner =
+                            found ? Pstream::myProcNo() : Pstream::nProcs();
+                        reduce(owner, minOp<label>());
+                        return
+                            owner == Pstream::myProcNo()
+                         || (owner == Pstream::nProcs() && Pstream::master());
                     }
                 )
             );

@@ -7,6 +7,7 @@
 #include "Pstream.H"
 #include "PstreamReduceOps.H"
 #include "ListListOps.H"
+#include "labelIOList.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -270,21 +271,116 @@ int Foam::cloudDecomposition::injectionRank(const double* x) const
 }
 
 
+pneuBend::coupling::FaceSet Foam::cloudDecomposition::originalOrderFaces
+(
+    const polyPatch& pp,
+    const List<pointField>& procPoints,
+    const List<faceList>& procFaces,
+    const List<labelList>& procOriginal,
+    labelList& faceCounts
+)
+{
+    // (processor, face) of every face, by its undecomposed label
+    DynamicList<label> original, proc, local;
+    forAll(procFaces, proci)
+    {
+        forAll(procFaces[proci], facei)
+        {
+            original.append(procOriginal[proci][facei]);
+            proc.append(proci);
+            local.append(facei);
+        }
+    }
+    labelList order;
+    sortedOrder(original, order);
+    pneuBend::coupling::FaceSet fs;
+    faceCounts.setSize(Pstream::nProcs());
+    faceCounts = 0;
+    for (const label k : order)
+    {
+        const face& f = procFaces[proc[k]][local[k]];
+        std::vector<int> labels(f.size());
+        forAll(f, j)
+        {
+            const point& pt = procPoints[proc[k]][f[j]];
+            labels[j] = int(fs.points.size()/3);
+            fs.points.push_back(pt.x());
+            fs.points.push_back(pt.y());
+            fs.points.push_back(pt.z());
+        }
+        fs.faces.push_back(labels);
+        ++faceCounts[proc[k]];
+    }
+    fs.facePatch.assign(fs.faces.size(), pp.index());
+    return fs;
+}
+
+
 pneuBend::coupling::FaceSet Foam::cloudDecomposition::globalFaces
 (
     const polyPatch& pp,
-    labelList& faceCounts
+    labelList& faceCounts,
+    const bool originalOrder
 )
 {
     const label myProc = Pstream::myProcNo();
     List<pointField> procPoints(Pstream::nProcs());
     List<faceList> procFaces(Pstream::nProcs());
+    List<labelList> procOriginal(Pstream::nProcs());
     procPoints[myProc] = pp.localPoints();
     procFaces[myProc] = pp.localFaces();
+    bool haveOriginal = false;
+    if (originalOrder)
+    {
+        // decomposePar's faceProcAddressing: 1 + the face's label in the
+        // undecomposed mesh (negative: flipped)
+        const polyMesh& mesh = pp.boundaryMesh().mesh();
+        const labelIOList addressing
+        (
+            IOobject
+            (
+                "faceProcAddressing",
+                mesh.facesInstance(),
+                polyMesh::meshSubDir,
+                mesh,
+                IOobject::READ_IF_PRESENT,
+                IOobject::NO_WRITE,
+                false
+            )
+        );
+        haveOriginal = addressing.size() == mesh.nFaces();
+        if (haveOriginal)
+        {
+            procOriginal[myProc].setSize(pp.size());
+            forAll(pp, facei)
+            {
+                procOriginal[myProc][facei] =
+                    mag(addressing[pp.start() + facei]) - 1;
+            }
+        }
+    }
     Pstream::gatherList(procPoints);
     Pstream::scatterList(procPoints);
     Pstream::gatherList(procFaces);
     Pstream::scatterList(procFaces);
+    if (originalOrder)
+    {
+        reduce(haveOriginal, andOp<bool>());
+        if (!haveOriginal)
+        {
+            WarningInFunction
+                << "Patch " << pp.name() << ": no faceProcAddressing on every"
+                << " processor (a mesh not from decomposePar?): its faces in"
+                << " processor order, so the injected particles depend on the"
+                << " decomposition" << endl;
+        }
+        else
+        {
+            Pstream::gatherList(procOriginal);
+            Pstream::scatterList(procOriginal);
+            return originalOrderFaces(pp, procPoints, procFaces, procOriginal, faceCounts);
+        }
+    }
 
     pneuBend::coupling::FaceSet fs;
     faceCounts.setSize(Pstream::nProcs());

@@ -27,9 +27,11 @@ Description
       - injectionRank: the processor of the global inlet face under an
         injection candidate (the candidate lies on the face's normal, in
         its owner cell);
-      - globalFaces: a patch's faces over all processors in processor order
-        (walls, outlets and the inlet are given to every process in full,
-        so the DEM's wall, outlets and injector are the same everywhere).
+      - globalFaces: a patch's faces over all processors in processor order,
+        or in the undecomposed mesh's order (walls, outlets and the inlet are
+        given to every process in full, so the DEM's wall, outlets and
+        injector are the same everywhere; the inlet's in the serial order,
+        so the injector places the serial run's particles).
 
 Usage
     No keywords: demCloud builds it in a parallel run.
@@ -92,6 +94,16 @@ class cloudDecomposition
 
         void binIndex(const point& p, label ijk[3]) const;
 
+        //- globalFaces in the undecomposed mesh's order
+        static pneuBend::coupling::FaceSet originalOrderFaces
+        (
+            const polyPatch& pp,
+            const List<pointField>& procPoints,
+            const List<faceList>& procFaces,
+            const List<labelList>& procOriginal,
+            labelList& faceCounts
+        );
+
 
 public:
 
@@ -126,11 +138,18 @@ public:
         int injectionRank(const double* x) const;
 
         //- The faces of patch pp over all processors, in processor order;
-        //  faceCounts[p]: how many come from processor p
+        //  faceCounts[p]: how many come from processor p.  With
+        //  originalOrder, in the undecomposed mesh's order instead (by
+        //  decomposePar's faceProcAddressing; processor order, with a
+        //  warning, if a processor has none): the injector's area-weighted
+        //  choice of a face by a random number then picks the serial run's
+        //  face, so the same particles are injected whatever the
+        //  decomposition
         static pneuBend::coupling::FaceSet globalFaces
         (
             const polyPatch& pp,
-            labelList& faceCounts
+            labelList& faceCounts,
+            const bool originalOrder = false
         );
 
         //- The number of processor patch faces of the case (each once)
