@@ -455,32 +455,34 @@ TEST(Decomposition, PairStraddlingTheBoundarySlidesAsInSerial)
     EXPECT_GT(contacts, 2000u);  // in contact most of the run
 }
 
-// A particle sliding along a floor (gravity, friction) across the boundary x = 0: its wall
-// contact's spring travels with it to the new owner; trajectory and spring as in serial to
-// 1e-12 m, 1e-10 m/s (one wall contact: no summation order).
-TEST(Decomposition, WallHistoryMovesWithAParticleSlidingAcrossTheBoundary)
+// A particle rolling without slipping down a floor (gravity tilted by 20 degrees) across
+// the boundary x = 0: static friction holds it, so its wall contact's spring carries the
+// load ((2/7) m g sin 20 deg) and must travel with it to the new owner. Trajectory and
+// spring as in serial to 1e-12 m, 1e-10 m/s (one wall contact: no summation order).
+TEST(Decomposition, WallHistoryMovesWithAParticleRollingAcrossTheBoundary)
 {
-    const double radius = 1.4e-3;
-    ParticleInit slider;
-    slider.position = Vec3(-1.5e-3, radius - 1e-7, 0.0);
-    slider.velocity = Vec3(1.0, 0.0, 0.2);
-    slider.radius = radius;
+    const double radius = 1.4e-3, speed = 0.5, tilt = 20.0 * pi / 180.0;
+    ParticleInit roller;
+    roller.position = Vec3(-1.0e-3, radius - 2e-8, 0.0);
+    roller.velocity = Vec3(speed, 0.0, 0.0);
+    roller.angularVelocity = Vec3(0.0, 0.0, -speed / radius);  // rolling: no slip at the contact
+    roller.radius = radius;
     const Configure configure = [](DEMSystem& dem) {
         baseMaterials(dem);
         addSurface(dem, planeSurface(Vec3(-0.02, 0, -0.01), Vec3(0.04, 0, 0), Vec3(0, 0, 0.02), 8, 4, Vec3::UnitY()));
     };
-    const DEMSettings settings = quietSettings(Vec3(0, -9.81, 0));
+    const DEMSettings settings = quietSettings(9.81 * Vec3(std::sin(tilt), -std::cos(tilt), 0.0));
     DEMSystem serial(settings);
     configure(serial);
-    serial.addParticle(slider);
+    serial.addParticle(roller);
     DecomposedRun run(Domains::slabsX({0.0}), settings, configure);
-    run.addParticles({slider});
+    run.addParticles({roller});
     const double dt = 1e-6;
     serial.run(dt, 4000);
     run.run(dt, 4000);
 
     const Deviation d = compare(serial, run.systems());
-    std::cout << "wall slider, " << d << '\n';
+    std::cout << "wall roller, " << d << '\n';
     expectSameParticles(d);
     EXPECT_EQ(run.system(1).particles().ownedCount(), 1u);  // it crossed
     EXPECT_GE(run.arrivals.load(), 1);
@@ -489,10 +491,10 @@ TEST(Decomposition, WallHistoryMovesWithAParticleSlidingAcrossTheBoundary)
     EXPECT_LT(d.velocity, 1e-10);
     EXPECT_LT(d.angularVelocity, 1e-7);
     EXPECT_LT(d.wallHistory, 1e-15);
-    // still sliding in contact, with a spring
+    // still in contact, the spring holding the static friction
     const ParticleStore& p = run.system(1).particles();
     EXPECT_TRUE(p.wallSlots(0)[0].active);
-    EXPECT_GT(p.wallSlots(0)[0].tangentialDisplacement.norm(), 1e-8);
+    EXPECT_GT(p.wallSlots(0)[0].tangentialDisplacement.norm(), 1e-9);
 }
 
 // A cluster of four particles held together (a pull towards a moving centre) and spinning
