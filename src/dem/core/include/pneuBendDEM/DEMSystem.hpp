@@ -44,6 +44,36 @@
 // the index list of the active particles (forEachSubStepped), the pair and wall lists are
 // rebuilt in the first sub-step without the free particles, and rebuilt in full after
 // endOuterStep; without multi-rate stepping the loops run over [0, ownedCount()) as before.
+//
+// A decomposed run (setDecomposition; DomainExchange.hpp: one DEMSystem per process, each
+// owning the particles whose centre lies in its domain; walls, outlets and injectors given
+// to every process in full) follows the serial run to round-off (the order in which a
+// particle's contact forces are summed differs). Its step (DEMSystemDecomposition.cpp),
+// with the collective calls in capitals:
+//   1., 2. as above, over the owned particles
+//   3. departures (callback); the rebuild decision is global:
+//      ANYOF(needsRebuild_ || a particle moved > skin/2 || a departure here)
+//   4a. rebuild: the ghosts dropped (the contact histories captured by id first), leavers
+//      removed (local), the departures migrated (EXCHANGEBYTES: full state, the wall slots,
+//      the histories of their pairs, the adapter's payload; the receiver appends them as
+//      owned and keeps one history per pair), r_max made global (MAXOF), the spatial sort
+//      when due, the ghosts sent (EXCHANGEBYTES: every owned particle to the ranks that
+//      ghostRanks(x, r + r_max + skin) names) and appended
+//   4b. otherwise: the ghosts refreshed in place (EXCHANGEBYTES: position, velocity,
+//      angular velocity, kick velocity change of the particles sent at the last rebuild)
+//   5. injection: every process runs every injector (their state is replicated); each
+//      candidate's free-space answer is global (ANYOF: the rank that would own it checks
+//      its owned particles and ghosts, the walls and the step's earlier particles); every
+//      process gives the new particle its id, the owner adds it and books it; any particle
+//      created anywhere forces the rebuild of 4a's ghost part (EXCHANGEBYTES)
+//   6. lists rebuilt after 4a or 5 (no ghost-ghost pairs), 7. and 8. as above: owned-ghost
+//      pairs give the force on the owned particle (each process keeps its copy of the
+//      pair's spring; both evolve alike), their energy counts half and they are recorded
+//      where the owned member has the smaller id; wall contacts for owned particles only.
+//      Removals (outlets, wall box, penetration, removeByCoupling) stay local and drop the
+//      ghosts; the next step's ANYOF makes the rebuild global.
+// The accounts, statistics and wear stay per process (sum them; the account's arrived and
+// departed entries cancel in the sum). Multi-rate stepping is not supported decomposed yet.
 
 #include "pneuBendDEM/BendPipeSurface.hpp"
 #include "pneuBendDEM/ContactModel.hpp"

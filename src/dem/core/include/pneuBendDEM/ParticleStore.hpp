@@ -3,8 +3,8 @@
 //
 // Layout: indices [0, ownedCount()) are particles owned by this process and integrated;
 // [ownedCount(), size()) are ghost (halo) copies of other processes' particles, which take
-// part in contacts but are not integrated (for a later domain decomposition; ghosts must
-// be cleared before owned particles are added or removed).
+// part in contacts but are not integrated (a decomposed run, DomainExchange.hpp; ghosts
+// must be cleared before owned particles are added or removed).
 // Every particle has a stable ParticleId that survives reordering (spatial sorting,
 // removals by swap-with-last) and restarts; indexOf(id) maps back to the current index.
 // The arrays are public for fast read access by the adapter (e.g. externalForce is
