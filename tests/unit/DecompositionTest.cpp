@@ -828,12 +828,16 @@ TEST(Decomposition, RestartOfTheProcessesIsExact)
     reference.addParticles(randomGas(gasParticles));
     const double dt = 1e-6;
     reference.run(dt, 1500);
+    // (the state holds the ghosts each process sends: the reader sends them again)
+    for (int r = 0; r < reference.count(); ++r) ASSERT_GT(reference.system(r).particles().ghostCount(), 0u);
     const std::vector<std::string> states = reference.writeStates();
     reference.run(dt, 1500);
 
     DecomposedRun restarted(domains, settings, configureGas);
     restarted.readStates(states);
+    for (int r = 0; r < reference.count(); ++r) ASSERT_GT(restarted.system(r).particles().ghostCount(), 0u);
     restarted.run(dt, 1500);
+    EXPECT_GT(restarted.arrivals.load(), 5);  // migrations after the restart
     for (int r = 0; r < reference.count(); ++r) {
         const ParticleStore& a = reference.system(r).particles();
         const ParticleStore& b = restarted.system(r).particles();
