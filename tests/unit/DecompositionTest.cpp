@@ -806,11 +806,11 @@ TEST_P(DecomposedGas, MatchesSerial)
     removeLeaversEverywhere(serial, run, dt);
 
     std::cout << processes << " processes: " << run.arrivals.load() << " migrations, "
-              << serial.massAccount().injectedCount << " injected, " << serial.massAccount().exitedCount
-              << " exited\n";
+              << serial.injector(0).injectedCount() << " injected by the injector, "
+              << serial.massAccount().exitedCount << " exited\n";
     EXPECT_GT(run.arrivals.load(), 25 * processes);  // measured: 79 (2 processes), 148 (3)
     EXPECT_EQ(run.payloadMismatches.load(), 0);
-    EXPECT_GT(serial.massAccount().injectedCount, 10u);
+    EXPECT_GT(serial.injector(0).injectedCount(), 10u);
     EXPECT_GT(serial.massAccount().exitedCount, 3u);
     expectGasAgrees(serial, run.systems(), dt, processes == 2 ? "gas on 2 processes" : "gas on 3 processes");
 }

@@ -2,6 +2,7 @@
 // (decimal round trip is exact for IEEE doubles), so a continued run is bitwise
 // identical to an uninterrupted one. The neighbour list is rebuilt on reading from the
 // stored reference positions, which reproduces the pair order of the writing run.
+// DecomposedState.cpp parses this format too (merge / split): change both together.
 
 #include "pneuBendDEM/DEMSystem.hpp"
 

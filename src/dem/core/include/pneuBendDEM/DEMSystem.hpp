@@ -73,7 +73,13 @@
 //      Removals (outlets, wall box, penetration, removeByCoupling) stay local and drop the
 //      ghosts; the next step's ANYOF makes the rebuild global.
 // The accounts, statistics and wear stay per process (sum them; the account's arrived and
-// departed entries cancel in the sum). Multi-rate stepping is not supported decomposed yet.
+// departed entries cancel in the sum; ContactStatistics::steps and the injectors' counts
+// are the same on every process: do not sum those). Removal at an outlet or the wall box
+// waits for a rebuild as in serial, and the decomposed run rebuilds at other steps
+// (migrations, injections), so a particle past an outlet may leave a few steps earlier or
+// later than in serial. checkState's energy criterion sees, per process, the energy that
+// owned-ghost contacts carry across the boundary; over the processes the ledgers sum to
+// serial's. Multi-rate stepping is not supported decomposed yet.
 
 #include "pneuBendDEM/BendPipeSurface.hpp"
 #include "pneuBendDEM/ContactModel.hpp"
