@@ -802,7 +802,16 @@ TEST_P(DecomposedGas, MatchesSerial)
     run.addParticles(gas);
     const double dt = 1e-6;
     serial.run(dt, gasSteps);
-    run.run(dt, gasSteps);
+    // each process's state check every 1000 steps (its energy window included)
+    std::vector<std::string> problems(static_cast<std::size_t>(processes));
+    run.parallel([&](int r, DEMSystem& dem) {
+        for (std::size_t done = 0; done < gasSteps; done += 1000) {
+            dem.run(dt, 1000);
+            const StateDiagnosis diagnosis = dem.checkState();
+            if (!diagnosis.healthy) problems[static_cast<std::size_t>(r)] += diagnosis.summary() + "\n";
+        }
+    });
+    for (int r = 0; r < processes; ++r) EXPECT_EQ(problems[static_cast<std::size_t>(r)], "") << "rank " << r;
     removeLeaversEverywhere(serial, run, dt);
 
     std::cout << processes << " processes: " << run.arrivals.load() << " migrations, "
