@@ -826,9 +826,38 @@ TEST_P(DecomposedGas, MatchesSerial)
 
 INSTANTIATE_TEST_SUITE_P(Decomposition, DecomposedGas, ::testing::Values(2, 3));
 
+namespace {
+/// Bitwise: the same particles with the same state on each process.
+void expectIdenticalProcesses(DecomposedRun& reference, DecomposedRun& restarted, const char* label)
+{
+    for (int r = 0; r < reference.count(); ++r) {
+        const ParticleStore& a = reference.system(r).particles();
+        const ParticleStore& b = restarted.system(r).particles();
+        ASSERT_EQ(a.ownedCount(), b.ownedCount()) << label;
+        for (std::size_t i = 0; i < a.ownedCount(); ++i) {
+            const std::int64_t j = b.indexOf(a.id[i]);
+            ASSERT_NE(j, noIndex) << label;
+            ASSERT_LT(static_cast<std::size_t>(j), b.ownedCount()) << label;
+            EXPECT_EQ(a.position[i], b.position[static_cast<std::size_t>(j)]) << label << ", id " << a.id[i];
+            EXPECT_EQ(a.velocity[i], b.velocity[static_cast<std::size_t>(j)]) << label << ", id " << a.id[i];
+            EXPECT_EQ(a.angularVelocity[i], b.angularVelocity[static_cast<std::size_t>(j)]) << label << ", id " << a.id[i];
+        }
+        const MassAccount x = reference.system(r).massAccount(), y = restarted.system(r).massAccount();
+        EXPECT_EQ(x.injectedMass, y.injectedMass) << label;
+        EXPECT_EQ(x.inletCount, y.inletCount) << label;
+        EXPECT_EQ(x.arrivedCount, y.arrivedCount) << label;
+        EXPECT_EQ(x.departedMass, y.departedMass) << label;
+        EXPECT_EQ(reference.system(r).injector(0).massAccumulator(), restarted.system(r).injector(0).massAccumulator())
+            << label;
+    }
+}
+} // namespace
+
 // A decomposed run restarted from its processes' states (same decomposition) continues
 // exactly as the uninterrupted one: tolerance 0 (text at max_digits10 is exact, the ghosts
 // are sent again as at the last rebuild, so the lists and the sums' order are the same).
+// Written twice: after ordinary steps, and right after a removal by the coupling on rank 0
+// (that process has dropped its ghosts and rebuilds at the next step).
 TEST(Decomposition, RestartOfTheProcessesIsExact)
 {
     const Domains domains = Domains::slabsX({0.5 * boxWidth});
@@ -839,35 +868,38 @@ TEST(Decomposition, RestartOfTheProcessesIsExact)
     reference.run(dt, 1500);
     // (the state holds the ghosts each process sends: the reader sends them again)
     for (int r = 0; r < reference.count(); ++r) ASSERT_GT(reference.system(r).particles().ghostCount(), 0u);
-    const std::vector<std::string> states = reference.writeStates();
-    reference.run(dt, 1500);
+    const std::vector<std::string> ordinary = reference.writeStates();
+    reference.run(dt, 700);
+    const ParticleId removedId = reference.system(0).particles().id[0];
+    ASSERT_TRUE(reference.system(0).removeByCoupling(removedId, true, "back through the inlet"));
+    EXPECT_EQ(reference.system(0).particles().ghostCount(), 0u);
+    const std::vector<std::string> afterRemoval = reference.writeStates();
+    reference.run(dt, 800);
 
-    DecomposedRun restarted(domains, settings, configureGas);
-    restarted.readStates(states);
-    for (int r = 0; r < reference.count(); ++r) ASSERT_GT(restarted.system(r).particles().ghostCount(), 0u);
-    restarted.run(dt, 1500);
-    EXPECT_GT(restarted.arrivals.load(), 5);  // migrations after the restart
-    for (int r = 0; r < reference.count(); ++r) {
-        const ParticleStore& a = reference.system(r).particles();
-        const ParticleStore& b = restarted.system(r).particles();
-        ASSERT_EQ(a.ownedCount(), b.ownedCount());
-        for (std::size_t i = 0; i < a.ownedCount(); ++i) {
-            const std::int64_t j = b.indexOf(a.id[i]);
-            ASSERT_NE(j, noIndex);
-            ASSERT_LT(static_cast<std::size_t>(j), b.ownedCount());
-            EXPECT_EQ(a.position[i], b.position[static_cast<std::size_t>(j)]) << "id " << a.id[i];
-            EXPECT_EQ(a.velocity[i], b.velocity[static_cast<std::size_t>(j)]) << "id " << a.id[i];
-            EXPECT_EQ(a.angularVelocity[i], b.angularVelocity[static_cast<std::size_t>(j)]) << "id " << a.id[i];
-        }
-        EXPECT_EQ(reference.system(r).massAccount().injectedMass, restarted.system(r).massAccount().injectedMass);
-        EXPECT_EQ(reference.system(r).massAccount().arrivedCount, restarted.system(r).massAccount().arrivedCount);
-        EXPECT_EQ(reference.system(r).injector(0).massAccumulator(), restarted.system(r).injector(0).massAccumulator());
-    }
+    DecomposedRun fromOrdinary(domains, settings, configureGas);
+    fromOrdinary.readStates(ordinary);
+    for (int r = 0; r < fromOrdinary.count(); ++r) ASSERT_GT(fromOrdinary.system(r).particles().ghostCount(), 0u);
+    fromOrdinary.run(dt, 700);
+    ASSERT_TRUE(fromOrdinary.system(0).removeByCoupling(removedId, true, "back through the inlet"));
+    fromOrdinary.run(dt, 800);
+    EXPECT_GT(fromOrdinary.arrivals.load(), 5);  // migrations after the restart
+    expectIdenticalProcesses(reference, fromOrdinary, "restarted after ordinary steps");
+
+    DecomposedRun fromRemoval(domains, settings, configureGas);
+    fromRemoval.readStates(afterRemoval);
+    fromRemoval.run(dt, 800);
+    expectIdenticalProcesses(reference, fromRemoval, "restarted after a removal");
+
     // a serial system refuses a process's state, a decomposed one a serial state
     DEMSystem serial(settings);
     configureGas(serial);
-    std::istringstream processState(states[0]);
+    std::istringstream processState(ordinary[0]);
     EXPECT_THROW(serial.readState(processState), std::runtime_error);
+    std::ostringstream serialState;
+    serial.writeState(serialState);
+    DecomposedRun other(domains, settings, configureGas);
+    std::istringstream serialIn(serialState.str());
+    EXPECT_THROW(other.system(0).readState(serialIn), std::runtime_error);  // (before any collective call)
 }
 
 // Serial run -> its state split over 2 processes -> a decomposed restart continues as the

@@ -587,7 +587,7 @@ void DEMSystem::readDecompositionState(std::istream& in)
     if (!in) throw std::runtime_error("DEMSystem::readState: truncated decomposition record");
 }
 
-void DEMSystem::restoreGhosts()
+bool DEMSystem::restoreGhosts()
 {
     Decomposition& d = *decomposition_;
     const std::size_t ranks = static_cast<std::size_t>(d.processCount);
@@ -599,6 +599,7 @@ void DEMSystem::restoreGhosts()
     }
     d.callbacks.exchange->exchangeBytes(d.send, d.received);
     receiveGhosts();
+    return !d.callbacks.exchange->anyOf(!d.ghostListsValid);
 }
 
 } // namespace dem

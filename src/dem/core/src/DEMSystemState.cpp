@@ -199,10 +199,11 @@ void DEMSystem::readState(std::istream& in)
     // Rebuild the lists exactly as the writing run had them (from referencePosition).
     pendingHistories_ = histories;
     historiesCaptured_ = true;
-    if (decomposedState) restoreGhosts();
-    if (decomposedState && !decomposition_->ghostListsValid) {
-        // The writing process had dropped its ghosts (a removal after its last rebuild): its
-        // next step rebuilds, with the histories kept pending until then
+    if (decomposedState && !restoreGhosts()) {
+        // A writing process had dropped its ghosts (a removal after its last rebuild): the
+        // next step rebuilds on every process, with the histories kept pending until then
+        // (the other processes' lists lack its ghosts: built now, they would lose the
+        // histories of those pairs)
         needsRebuild_ = true;
     } else {
         rebuildNeighbours(true, appendedSinceBuild);

@@ -316,8 +316,9 @@ private:
     void countRebuildAndSort();
     void writeDecompositionState(std::ostream& out) const;
     void readDecompositionState(std::istream& in);
-    /// readState: the ghosts sent again as at the writing run's last rebuild (collective).
-    void restoreGhosts();
+    /// readState: the ghosts sent again as at the writing run's last rebuild (collective);
+    /// false if a process had dropped its ghosts (then every process rebuilds next step).
+    bool restoreGhosts();
     void prepare();
     void ensureWallGrid(double maxRadius);
     /// The facets of the contacts (walls_ or triangulatedSurface_).
