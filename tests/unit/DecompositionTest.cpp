@@ -455,6 +455,50 @@ TEST(Decomposition, PairStraddlingTheBoundarySlidesAsInSerial)
     EXPECT_GT(contacts, 2000u);  // in contact most of the run
 }
 
+// A manual particle added between steps (its owner calls addParticle, the other process
+// skipParticleId): the next step recomputes the forces and rebuilds on both, as serial
+// recomputes them; it then hits the pair. 1e-12 m, 1e-10 m/s as above (at most two
+// contacts per particle).
+TEST(Decomposition, ManualParticleAddedBetweenStepsAsInSerial)
+{
+    const double radius = 1.4e-3;
+    std::vector<ParticleInit> pair(2);
+    pair[0].position = Vec3(-radius + 5e-6, 0, 0);
+    pair[0].velocity = Vec3(0.0, 0.3, 0.0);
+    pair[1].position = Vec3(radius - 5e-6, 0, 0);
+    pair[1].velocity = Vec3(0.0, -0.3, 0.0);
+    ParticleInit late;
+    late.position = Vec3(0.5e-3, 3.5e-3, 0.0);  // in rank 1's half, above the pair
+    late.velocity = Vec3(0.0, -1.5, 0.0);
+    const Configure configure = [](DEMSystem& dem) {
+        baseMaterials(dem);
+        dem.setExternalForceFunctor([](const ParticleStore& p, std::size_t i, double) {
+            return Vec3(p.position[i].x() < 0.0 ? 2e-3 : -2e-3, 0, 0);
+        });
+    };
+    const DEMSettings settings = quietSettings(Vec3::Zero());
+    DEMSystem serial(settings);
+    configure(serial);
+    serial.addParticles(pair);
+    DecomposedRun run(Domains::slabsX({0.0}), settings, configure);
+    run.addParticles(pair);
+    const double dt = 1e-6;
+    serial.run(dt, 500);
+    run.run(dt, 500);
+    serial.addParticle(late);
+    run.addParticles({late});
+    serial.run(dt, 3000);
+    run.run(dt, 3000);
+
+    const Deviation d = compare(serial, run.systems());
+    std::cout << "manual particle between steps, " << d << '\n';
+    expectSameParticles(d);
+    EXPECT_EQ(d.particlesCompared, 3u);
+    EXPECT_LT(d.position, 1e-12);
+    EXPECT_LT(d.velocity, 1e-10);
+    EXPECT_GE(serial.contactStatistics().regions[0].ppOnsets, 2u);  // it hit the pair
+}
+
 // A particle rolling without slipping down a floor (gravity tilted by 20 degrees) across
 // the boundary x = 0: static friction holds it, so its wall contact's spring carries the
 // load ((2/7) m g sin 20 deg) and must travel with it to the new owner. Trajectory and
