@@ -2,6 +2,7 @@
 // (decimal round trip is exact for IEEE doubles), so a continued run is bitwise
 // identical to an uninterrupted one. The neighbour list is rebuilt on reading from the
 // stored reference positions, which reproduces the pair order of the writing run.
+// DecomposedState.cpp parses this format too (merge / split): change both together.
 
 #include "pneuBendDEM/DEMSystem.hpp"
 
@@ -198,10 +199,11 @@ void DEMSystem::readState(std::istream& in)
     // Rebuild the lists exactly as the writing run had them (from referencePosition).
     pendingHistories_ = histories;
     historiesCaptured_ = true;
-    if (decomposedState) restoreGhosts();
-    if (decomposedState && !decomposition_->ghostListsValid) {
-        // The writing process had dropped its ghosts (a removal after its last rebuild): its
-        // next step rebuilds, with the histories kept pending until then
+    if (decomposedState && !restoreGhosts()) {
+        // A writing process had dropped its ghosts (a removal after its last rebuild): the
+        // next step rebuilds on every process, with the histories kept pending until then
+        // (the other processes' lists lack its ghosts: built now, they would lose the
+        // histories of those pairs)
         needsRebuild_ = true;
     } else {
         rebuildNeighbours(true, appendedSinceBuild);
