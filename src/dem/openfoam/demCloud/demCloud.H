@@ -79,7 +79,21 @@ Description
     density S [N/m^3] in the cell holding that point, to test the gas
     solver's response to a single-cell particle force.
 
-    Serial runs only (a parallel run stops with a FatalError).
+    Decomposed runs (decomposePar; mpirun -np N pneuBendFoam -parallel):
+    each processor owns the particles in its cells and steps them with the
+    same DEM (the gathered wall, outlets and injector; ghost copies of the
+    neighbours' particles within contact reach, refreshed every sub-step; a
+    particle whose cell walk leaves through a processor face moves there
+    with its whole state), so a decomposed run follows the serial one to
+    round-off (tests/cases/parallel_cloudAgreement.sh).  The account, the
+    run analysis, the wear and the regime are summed over the processors;
+    every checkInterval gas steps the log gives the particles and ghosts
+    per processor, the transfers and the DEM's load imbalance
+    (demCloudParallel.C, parallel/cloudDecomposition.H).  A restart state
+    is written per processor; pneuBendDEMState -reconstruct / -decompose
+    merges or splits it for reconstructPar / decomposePar -time.  Not
+    decomposed: concurrentDEM and multiRate stop with a FatalIOError naming
+    the entry.
 
 Usage
     constant/cloudProperties (the keywords of the sub-models are described

@@ -29,7 +29,7 @@ Description
     latestTime then takes the newest complete time.  A startTime naming a
     moved folder stops with the reason.
 
-    Serial runs only (the DEM cloud is serial; a parallel gas run writes as
+    Serial runs only (a decomposed run, gas and cloud, writes as
     OpenFOAM does, without the marker).  With purgeWrite the oldest folder
     is removed by OpenFOAM during the write: an interrupted write then falls
     back past it.
