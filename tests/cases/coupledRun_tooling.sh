@@ -1,14 +1,15 @@
 # label: benchmark
-# timeout: 300
+# timeout: 420
 #------------------------------------------------------------------------------
 # The coupled-run benchmark tooling (benchmarks/coupledRun/run) end to end in
 # its -short mode: its own tiny developed state (coarse base case A to
 # t = 0.03 s), the breakdown window, the gas alone on 1 core and on 2 cores
 # (decomposePar, mpirun -np 2 -parallel, a few gas steps), solids flux x2 and
-# x4, three mesh densities from t = 0, the coupled run with concurrentDEM on;
+# x4, three mesh densities from t = 0, the coupled run with concurrentDEM on
+# and decomposed over 2 processors (scotch, hierarchical);
 # then -log on the breakdown run's log (a check of the tooling, not a result).
-# Checks: every table has its rows with finite numbers (the coupled 2-core
-# row with the gas decomposed says it awaits MPI support of the cloud), the
+# Checks: every table has its rows with finite numbers (the decomposed
+# coupled rows with their DEM imbalance), the
 # shares sum to 100 %, more solids flux gives more particles, more density
 # more cells, the PNGs exist.
 #------------------------------------------------------------------------------
@@ -77,17 +78,22 @@ checkBreakdown(t, '-short')
 
 cores = t.get('Cores', [])
 names = [r[0] for r in cores[1:]]
-check(names == ['gas alone, 1 core', 'gas alone, 2 cores', 'coupled: gas (PIMPLE loop)',
-                'coupled: total', 'coupled, 2 cores: concurrentDEM', 'coupled, 2 cores: gas decomposed'],
+check(names[:5] == ['gas alone, 1 core', 'gas alone, 2 cores', 'coupled: gas (PIMPLE loop)',
+                    'coupled: total', 'coupled, 2 cores: concurrentDEM']
+      and [n.split(' (')[0] for n in names[5:]] == ['coupled, 2 processors decomposed']*2
+      and 'scotch' in names[5] and 'hierarchical' in names[6],
       'cores rows %s' % names)
 header = cores[0] if cores else []
-for r in cores[1:6]:
+for r in cores[1:]:
     cells = dict(zip(header, r))
     check(finite([cells['cells'], cells['wall time per gas step [s]'], cells['per simulated second [s/s]']])
           and float(cells['per simulated second [s/s]']) > 0,
           '%-26s %s s/s' % (r[0], cells['per simulated second [s/s]']))
-check(len(cores) > 6 and 'awaits MPI support of the cloud' in cores[6],
-      'the coupled 2-core row with the gas decomposed awaits MPI support of the cloud')
+for method in ('scotch', 'hierarchical'):
+    logD = open('work/short/decomposed_%s/log.pneuBendFoam' % method).read()
+    check(re.search(r'^nProcs\s*:\s*2', logD, re.M) is not None and 'decomposed over 2 processors' in logD
+          and '\nEnd' in logD and re.search(r'\(slowest/mean [0-9.]+\)', logD) is not None,
+          'the decomposed coupled run (%s) ran on 2 processes with its particles to its end' % method)
 logC = open('work/short/concurrent/log.pneuBendFoam').read()
 check('concurrentDEM: the DEM and coupling lines ran on the DEM thread' in logC and '\nEnd' in logC,
       'the coupled 2-core run ran the DEM on its thread to its end')

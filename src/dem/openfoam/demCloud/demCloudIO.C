@@ -97,6 +97,7 @@ void Foam::demCloud::writeSummary() const
             << source_->undeliveredImpulse() << " N s" << nl;
     }
     Info<< endl;
+    reportDecomposition();
     writeProfile();
 }
 
