@@ -78,7 +78,11 @@ Foam::demCloud::demCloud
     io_(U.mesh(), cloudName_, dict_),
     locatedInStep_(false),
     transfersSinceReport_(0),
-    reportedWallTime_(0)
+    reportedWallTime_(0),
+    reportedExchanges_(0),
+    reportedBytes_(0),
+    reportedReductions_(0),
+    reportedExchangeTime_(0)
 {
     construct(g);
 

@@ -297,6 +297,10 @@ private:
         //  wall time at the last decomposition report
         label transfersSinceReport_;
         scalar reportedWallTime_;
+        label reportedExchanges_;
+        double reportedBytes_;
+        label reportedReductions_;
+        double reportedExchangeTime_;
 
         // The sub-models
 

@@ -176,11 +176,30 @@ void Foam::demCloud::reportDecomposition()
     reduce(dem, sumOp<scalarList>());
     const label transfers = returnReduce(transfersSinceReport_, sumOp<label>());
     transfersSinceReport_ = 0;
+    // The DEM's exchanges (ghost refreshes, migrations, injection votes)
+    const pstreamExchange& exchange = decomposition_->exchange();
+    const label exchanges = exchange.exchanges() - reportedExchanges_;
+    const scalar bytes = returnReduce
+    (
+        scalar(exchange.bytesSent() - reportedBytes_), sumOp<scalar>()
+    );
+    const label reductions = exchange.reductions() - reportedReductions_;
+    scalarList waits(nProcs, Zero);
+    waits[Pstream::myProcNo()] = exchange.seconds() - reportedExchangeTime_;
+    reduce(waits, sumOp<scalarList>());
+    reportedExchanges_ = exchange.exchanges();
+    reportedBytes_ = exchange.bytesSent();
+    reportedReductions_ = exchange.reductions();
+    reportedExchangeTime_ = exchange.seconds();
     const scalar meanTime = sum(dem)/nProcs;
     Info<< "demCloud " << cloudName_ << " decomposition: particles per"
         << " processor " << particles << ", ghosts " << ghosts << "; "
         << transfers << " particles moved between processors since the last"
-        << " report; DEM and coupling wall time per processor " << dem
+        << " report, " << exchanges << " exchanges of "
+        << bytes/max(exchanges, 1)/1024 << " kB (all processors) and "
+        << reductions << " reductions taking " << waits << " s per processor"
+        << " (waits included); DEM and coupling wall time per processor "
+        << dem
         << " s (slowest/mean " << max(dem)/max(meanTime, VSMALL) << ")"
         << endl;
 }

@@ -5,6 +5,7 @@
 #include "pstreamExchange.H"
 #include "Pstream.H"
 #include "PstreamReduceOps.H"
+#include "runProfile.H"
 
 #include <algorithm>
 #include <limits>
@@ -20,7 +21,9 @@ Foam::pstreamExchange::pstreamExchange()
     receiveCounts_(Pstream::nProcs(), 0),
     receiveOffsets_(Pstream::nProcs(), 0),
     exchanges_(0),
-    bytesSent_(0)
+    reductions_(0),
+    bytesSent_(0),
+    seconds_(0)
 {}
 
 
@@ -40,13 +43,21 @@ int Foam::pstreamExchange::processCount() const
 
 bool Foam::pstreamExchange::anyOf(bool flag)
 {
-    return returnReduce(flag, orOp<bool>());
+    const double start = runProfile::wallClock();
+    const bool any = returnReduce(flag, orOp<bool>());
+    seconds_ += runProfile::wallClock() - start;
+    ++reductions_;
+    return any;
 }
 
 
 double Foam::pstreamExchange::maxOf(double value)
 {
-    return returnReduce(value, maxOp<scalar>());
+    const double start = runProfile::wallClock();
+    const double largest = returnReduce(value, maxOp<scalar>());
+    seconds_ += runProfile::wallClock() - start;
+    ++reductions_;
+    return largest;
 }
 
 
@@ -56,6 +67,7 @@ void Foam::pstreamExchange::exchangeBytes
     std::vector<std::vector<char>>& received
 )
 {
+    const double start = runProfile::wallClock();
     const label nProcs = Pstream::nProcs();
     if (label(send.size()) != nProcs)
     {
@@ -116,6 +128,7 @@ void Foam::pstreamExchange::exchangeBytes
     }
     ++exchanges_;
     bytesSent_ += double(total);
+    seconds_ += runProfile::wallClock() - start;
 }
 
 

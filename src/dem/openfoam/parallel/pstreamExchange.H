@@ -49,9 +49,12 @@ class pstreamExchange
         List<int> sendCounts_, sendOffsets_, receiveCounts_, receiveOffsets_;
         std::vector<char> sendBuffer_, receiveBuffer_;
 
-        //- Calls and bytes sent since the start (for the run profile)
+        //- Calls and bytes sent since the start, and the wall time in the
+        //  collective calls (waiting for the others included)
         label exchanges_;
+        label reductions_;
         double bytesSent_;
+        double seconds_;
 
 
 public:
@@ -81,6 +84,16 @@ public:
         double bytesSent() const
         {
             return bytesSent_;
+        }
+
+        label reductions() const
+        {
+            return reductions_;
+        }
+
+        double seconds() const
+        {
+            return seconds_;
         }
 };
 

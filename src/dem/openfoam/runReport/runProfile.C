@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "runProfile.H"
+#include "PstreamReduceOps.H"
 #include "demCoreBridge.H"
 #include "IOmanip.H"
 
@@ -66,22 +67,38 @@ void Foam::runProfile::write
       - output
       : run - solverGasTime - dem - coupling - analysisTime - output;
 
-    auto line = [&](const char* name, const scalar seconds)
+    // (decomposed: the slowest processor's time, and the mean; collective)
+    const bool decomposed = Pstream::parRun();
+    auto line = [&](const char* name, const scalar local)
     {
+        const scalar seconds =
+            decomposed ? returnReduce(local, maxOp<scalar>()) : local;
+        const scalar mean =
+            decomposed
+          ? returnReduce(local, sumOp<scalar>())/Pstream::nProcs() : local;
         std::string padded(name);
         padded.resize(std::max<std::size_t>(padded.size(), 34), ' ');
         Info<< "    " << padded.c_str()
             << setw(10) << seconds << " s " << setw(10)
             << seconds/simulated << " s/s " << setw(6)
-            << label(std::round(100*seconds/max(run, VSMALL))) << " %"
-            << nl;
+            << label(std::round(100*seconds/max(run, VSMALL))) << " %";
+        if (decomposed)
+        {
+            Info<< "   mean " << mean << " s";
+        }
+        Info<< nl;
     };
     Info<< "demCloud " << cloudName << " run profile over "
         << totalSimulatedTime << " simulated s (" << gasSteps
         << " gas steps, " << scalar(p.steps) << " DEM steps): wall time,"
         << " per simulated second, share"
         << (concurrent ? "; concurrentDEM: the DEM and coupling lines ran on"
-            " the DEM thread, beside the gas" : "") << nl;
+            " the DEM thread, beside the gas" : "")
+        << (
+               decomposed
+             ? "; decomposed: the slowest processor's, and the mean"
+             : ""
+           ) << nl;
     line("gas (PIMPLE loop)", solverGasTime);
     line("DEM: neighbour search", p.neighbourSearch);
     line("DEM: particle-particle contacts", p.pairContacts);
@@ -100,10 +117,21 @@ void Foam::runProfile::write
     }
     line("other", other);
     line("total", run);
-    Info<< "    DEM throughput " << p.particleSteps/max(dem + coupling, VSMALL)
+    // (decomposed: all processors' particle-steps over the slowest one's
+    // DEM and coupling time)
+    const scalar particleSteps =
+        decomposed
+      ? returnReduce(scalar(p.particleSteps), sumOp<scalar>())
+      : scalar(p.particleSteps);
+    const scalar demCoupling =
+        decomposed
+      ? returnReduce(dem + coupling, maxOp<scalar>()) : dem + coupling;
+    Info<< "    DEM throughput " << particleSteps/max(demCoupling, VSMALL)
         << " particle-steps per second of DEM and coupling time ("
-        << scalar(p.particleSteps) << " particle-steps at the DEM sub-step, "
-        << scalar(p.freeParticleSteps) << " of them in free flight)" << endl;
+        << particleSteps << " particle-steps at the DEM sub-step, "
+        << scalar(p.freeParticleSteps) << " of them in free flight"
+        << (decomposed ? "; all processors over the slowest one's time" : "")
+        << ")" << endl;
 }
 
 
