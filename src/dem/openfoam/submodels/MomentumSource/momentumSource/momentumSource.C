@@ -96,6 +96,17 @@ void Foam::momentumSource::growById(const std::size_t id)
 }
 
 
+void Foam::momentumSource::growEvaluationsById(const std::size_t id)
+{
+    if (lastEvaluationOfId_.size() <= id)
+    {
+        const std::size_t size = max(id + 1, 2*lastEvaluationOfId_.size());
+        lastEvaluationOfId_.resize(size, -1);
+        integratedCoefficientOfId_.resize(size, 0);
+    }
+}
+
+
 void Foam::momentumSource::pack
 (
     const std::size_t id,
@@ -104,12 +115,7 @@ void Foam::momentumSource::pack
 {
     using namespace bytePacking;
     growById(id);
-    if (lastEvaluationOfId_.size() <= id)
-    {
-        const std::size_t size = max(id + 1, 2*lastEvaluationOfId_.size());
-        lastEvaluationOfId_.resize(size, -1);
-        integratedCoefficientOfId_.resize(size, 0);
-    }
+    growEvaluationsById(id);
     for (direction k = 0; k < 3; ++k)
     {
         appendBytes(payload, double(bookedOfId_[id][k]));
@@ -131,12 +137,7 @@ void Foam::momentumSource::unpack
 {
     using namespace bytePacking;
     growById(id);
-    if (lastEvaluationOfId_.size() <= id)
-    {
-        const std::size_t size = max(id + 1, 2*lastEvaluationOfId_.size());
-        lastEvaluationOfId_.resize(size, -1);
-        integratedCoefficientOfId_.resize(size, 0);
-    }
+    growEvaluationsById(id);
     for (direction k = 0; k < 3; ++k)
     {
         double v = 0;
@@ -210,12 +211,7 @@ void Foam::momentumSource::integrateCoefficients
             continue;
         }
         const std::size_t id = std::size_t(ids[i]);
-        if (lastEvaluationOfId_.size() <= id)
-        {
-            const std::size_t size = max(id + 1, 2*lastEvaluationOfId_.size());
-            lastEvaluationOfId_.resize(size, -1);
-            integratedCoefficientOfId_.resize(size, 0);
-        }
+        growEvaluationsById(id);
         if (lastEvaluationOfId_[id] >= 0)
         {
             integratedCoefficientOfId_[id] +=

@@ -203,6 +203,9 @@ protected:
         //- Grows the by-id buffers to hold id
         void growById(const std::size_t id);
 
+        //- Grows the by-id drag evaluation times and integrals to hold id
+        void growEvaluationsById(const std::size_t id);
+
 
 public:
 
