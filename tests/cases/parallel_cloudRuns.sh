@@ -11,7 +11,8 @@
 # fields and DEM state), and reconstructPar (which reconstructs the lagrangian fields with the gas fields in v1912; it has no -lagrangian option) gathers them.
 # A setting the decomposed DEM does not support stops the run with a
 # message naming the entry (concurrentDEM; multiRate), never silently.
-# The same case without constant/cloudProperties runs the gas alone.
+# Case B (the mitre) runs decomposed too, its mass balanced.  The same case
+# without constant/cloudProperties runs the gas alone.
 #------------------------------------------------------------------------------
 . "$PNEUBEND_DIR/tests/cases/coupled_functions"
 fail() { echo "FAIL: $*"; exit 1; }
@@ -57,6 +58,29 @@ for setting in "concurrentDEM on" "multiRate on"; do
     echo "$1 $2: stopped naming the entry"
     mv constant/cloudProperties.orig constant/cloudProperties
 done
+
+# Case B (the mitre, its exact wall), decomposed the same way: it runs
+# with its particles and their mass account balances
+(
+    mkdir caseB && cd caseB || exit 1
+    coupledCase 4e-3 4e-3 verificationCaseB || exit 1
+    foamDictionary -entry multiRate -set off constant/cloudProperties > /dev/null
+    cp ../system/decomposeParDict system/
+    decomposePar > log.decomposePar 2>&1 || { tail log.decomposePar; exit 1; }
+    "${mpi[@]}" pneuBendFoam -parallel > log.parallel 2>&1 || { tail -30 log.parallel; exit 1; }
+    grep -q "decomposed over 2 processors" log.parallel || exit 1
+    "$PNEUBEND_PYTHON" - <<'PY' || exit 1
+import os, sys
+sys.path.insert(0, os.path.join(os.environ['PNEUBEND_DIR'], 'tests', 'cases'))
+from caseChecks import checkCloudBalances, finish
+import re
+log = open('log.parallel').read()
+n = int(re.findall(r': (\d+) in domain', log)[-1])
+checkCloudBalances('case B, np 2', log, n)
+finish()
+PY
+) || fail "case B decomposed"
+echo "case B: ran decomposed with its particles"
 
 mv constant/cloudProperties constant/cloudProperties.off
 "${mpi[@]}" pneuBendFoam -parallel > log.gasAlone 2>&1 \
