@@ -295,12 +295,14 @@ private:
 
         //- Decomposed run: particles sent to other processors and the DEM
         //  wall time at the last decomposition report
-        label transfersSinceReport_;
-        scalar reportedWallTime_;
-        label reportedExchanges_;
-        double reportedBytes_;
-        label reportedReductions_;
-        double reportedExchangeTime_;
+        //  (the report's bookkeeping: mutable, the end-of-run summary is
+        //  const)
+        mutable label transfersSinceReport_;
+        mutable scalar reportedWallTime_;
+        mutable label reportedExchanges_;
+        mutable double reportedBytes_;
+        mutable label reportedReductions_;
+        mutable double reportedExchangeTime_;
 
         // The sub-models
 
@@ -343,7 +345,7 @@ private:
 
         //- Decomposed run: particles and ghosts per processor, transfers,
         //  the DEM's load imbalance (every checkInterval gas steps)
-        void reportDecomposition();
+        void reportDecomposition() const;
 
         //- The mass account over all processors
         pneuBend::dem::MassAccount account() const;

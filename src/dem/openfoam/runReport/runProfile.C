@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "runProfile.H"
+#include "Pstream.H"
 #include "PstreamReduceOps.H"
 #include "demCoreBridge.H"
 #include "IOmanip.H"
