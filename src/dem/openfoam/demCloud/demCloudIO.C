@@ -97,7 +97,11 @@ void Foam::demCloud::writeSummary() const
             << source_->undeliveredImpulse() << " N s" << nl;
     }
     Info<< endl;
-    reportDecomposition();
+    // (unless the last check interval's report was just given)
+    if (gasSteps_ % checkInterval_ != 0)
+    {
+        reportDecomposition();
+    }
     writeProfile();
 }
 
