@@ -39,6 +39,14 @@ Description
     bodyForceFlux.H; the momentum exchanged with the new velocity is logged
     each step.
 
+    The gas step is the controlDict's deltaT or, with adjustTimeStep yes,
+    derived from the Courant target maxCo (maxDeltaT the largest), always
+    a whole number of DEM sub-steps and hitting the write times
+    (gasTimeStep.H; speed fast of the tutorials).  Guards: a Courant number
+    past maxCourantDivergence (a diverging gas) and a pressure drop that
+    swings from step to step (a gas that oscillates without diverging,
+    pressureDropSwing.H) stop the run with the safe gas step.
+
     PIMPLE pressure-velocity coupling; turbulence from
     constant/turbulenceProperties (the base cases use standard k-epsilon
     with wall functions); fvOptions are applied to U.
@@ -70,6 +78,8 @@ Usage
 #include "demCloud.H"
 #include "completeTimeWrite.H"
 #include "caseChecks.H"
+#include "gasTimeStep.H"
+#include "pressureDropSwing.H"
 
 #include <chrono>
 #include <malloc.h>
@@ -106,12 +116,22 @@ int main(int argc, char *argv[])
     caseChecks::gravity(runTime);
     #include "createMesh.H"
     #include "createControl.H"
-    #include "createTimeControls.H"
     #include "createFields.H"
     #include "gasVolumeFraction.H"
     #include "initContinuityErrs.H"
+
+    // The gas step: fixed, or from the Courant target in whole DEM
+    // sub-steps, hitting the write times (gasTimeStep.H)
+    gasTimeStep gasStep
+    (
+        runTime,
+        demCloudPtr.valid() ? demCloudPtr->timeStep() : 0
+    );
     #include "CourantNo.H"
-    #include "setInitialDeltaT.H"
+    gasStep.setInitial(CoNum);
+    // A gas that oscillates from step to step without diverging stops the
+    // run (pressureDropSwing.H)
+    pressureDropSwing pressureDropGuard(pimple.dict(), rhoGas.value(), phi);
 
     turbulence->validate();
 
@@ -143,10 +163,9 @@ int main(int argc, char *argv[])
 
     while (runTime.run())
     {
-        #include "readTimeControls.H"
         #include "CourantNo.H"
         #include "gasStabilityCheck.H"
-        #include "setDeltaT.H"
+        gasStep.set(CoNum);
 
         ++runTime;
 
@@ -213,6 +232,7 @@ int main(int argc, char *argv[])
         {
             demCloudPtr->finishEvolve();
         }
+        pressureDropGuard.check(p_rgh, phi);
 
         // A time folder complete or, for a restart, not there: marked as
         // being written until the gas and the cloud have written every

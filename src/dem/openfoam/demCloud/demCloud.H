@@ -364,6 +364,12 @@ public:
         //- The coupling
         couplingType coupling() const;
 
+        //- The DEM sub-step [s]: every gas step is a whole number of them
+        scalar timeStep() const
+        {
+            return timeStep_;
+        }
+
         //- Advances the particles over the current gas step (time().deltaT())
         void evolve();
 

@@ -1,0 +1,157 @@
+/*---------------------------------------------------------------------------*\
+    pneuBend: CFD-DEM of dilute pneumatic conveying through pipe bends
+-------------------------------------------------------------------------------
+Class
+    Foam::pressureDropSwing
+
+Description
+    The guard of a gas that oscillates without diverging: each gas step the
+    piezometric pressure drop dp = rho (<p_rgh>_in - <p_rgh>_out) (area
+    averages over the patches with net inflow and with net outflow: the
+    pressureDrop function object's dp_piezometric for one inlet and one
+    outlet), and over the last `pressureDropSwingWindow` gas steps its
+    step-to-step swing
+
+        s = mean over the window of |dp_n - (dp_(n-1) + dp_(n+1))/2|
+
+    (the second difference: zero for a dp that changes linearly, the full
+    amplitude for one that alternates from step to step), relative to
+    max(mean |dp|, rho U_in^2/2) of the window (the inflow's dynamic
+    pressure keeps a dp near zero from inflating it).  A developed flow
+    changes over many gas steps, so s/dp is small; a gas step past the
+    coupled flow's stability alternates dp from step to step.  Above
+    `maxPressureDropSwing` the run stops with the measured swing, the
+    Courant number and the safe gas step.
+
+    Data (base case A, speed fast's DEM step and drag source, particles from
+    t = 0.2 s; benchmarks/speedAccuracy/results/fastCourant16.md): at 16 m/s
+    and the fixed 1e-3 s step (Co 8.2) dp alternated between about 40 and
+    470 Pa: s/dp 0.17 over the first 0.05 s of particles, 0.74 after
+    0.1 s, 1.2-1.5 from 0.2 s on.  Steady runs: 16 m/s at the Courant target
+    6.5 (0.84 ms): 1e-3 with particles, 2e-4 the gas alone; 11.9 m/s at
+    1e-3 s (Co 6.1): see the results file; the gas alone at 16 m/s and Co 8
+    (a noisy but still accurate gas, mean within 0.1 %): 0.06-0.08.  The
+    default limit 0.1 trips the oscillating run within 0.05 s of the
+    particles' arrival and lies above every steady run and the noisy gas.
+
+    Why a FatalError, not a warning: the oscillation does not heal (it grew
+    from 0.17 to 1.5 over 0.4 s), its mean dp is wrong (255 Pa against the
+    steady 200-240 of the same window) and a warning is lost in a log of
+    thousands of steps (the Courant warning of the first step was the only
+    sign in the run of the issue).
+
+    Not checked: the run's first flow-through time (the pipe's volume over
+    the inflow rate) from its start, also after a restart, where the flow
+    from rest or the change of step settles (the gas from rest: dp 31 kPa
+    at the first step).
+
+Usage
+    In system/fvSolution (optional):
+    \verbatim
+    PIMPLE
+    {
+        maxPressureDropSwing     0.1;   // s/dp above which the run stops
+        pressureDropSwingWindow  20;    // gas steps
+    }
+    \endverbatim
+
+    \table
+        Property                | Description                         | Required | Default
+        maxPressureDropSwing    | limit of s/dp, > 0 (a huge value: off) | no | 0.1
+        pressureDropSwingWindow | gas steps of the window, >= 3       | no  | 20
+    \endtable
+
+SourceFiles
+    pressureDropSwing.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef pressureDropSwing_H
+#define pressureDropSwing_H
+
+#include "volFields.H"
+#include "surfaceFields.H"
+
+#include <deque>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class pressureDropSwing Declaration
+\*---------------------------------------------------------------------------*/
+
+class pressureDropSwing
+{
+    // Private Data
+
+        //- The dictionary of the entries (PIMPLE of fvSolution)
+        const dictionary& dict_;
+
+        //- Limit of the relative step-to-step swing
+        scalar maxSwing_;
+
+        //- Gas steps of the window
+        label window_;
+
+        //- Gas density [kg/m^3]
+        scalar rho_;
+
+        //- No check before this time [s]: one flow-through after the start
+        scalar settledTime_;
+
+        //- dp of the window's steps [Pa]
+        std::deque<scalar> dp_;
+
+        //- The inflow's dynamic pressure of the window's steps [Pa]
+        std::deque<scalar> dynamicPressure_;
+
+
+public:
+
+    //- The Courant number the message advises: base case A's coupled flow
+    //  at 16 m/s was steady there (speed fast's maxCo)
+    static constexpr scalar steadyCourantNumber = 6.5;
+
+
+    // Constructors
+
+        //- Construct from the PIMPLE dictionary, the gas density and the
+        //  flux at the start (the flow-through time)
+        pressureDropSwing
+        (
+            const dictionary& pimpleDict,
+            const scalar rho,
+            const surfaceScalarField& phi
+        );
+
+
+    // Static Member Functions
+
+        //- The step-to-step swing s [Pa] of a series (>= 3 values)
+        static scalar swing(const std::deque<scalar>& dp);
+
+
+    // Member Functions
+
+        //- After the gas solve of a step: adds its dp; stops the run when
+        //  the window's swing is past the limit
+        void check
+        (
+            const volScalarField& p_rgh,
+            const surfaceScalarField& phi
+        );
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
