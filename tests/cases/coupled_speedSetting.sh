@@ -8,7 +8,11 @@
 # 20 gas steps; the log must show the setting's gas step, DEM sub-step and
 # multi-rate stepping, the mass must balance, and the cloud's dictionary
 # must not keep the `speed` keyword (cloudProperties refuses unknown ones).
-# Case B's fast setting keeps its gas step (its Courant number).
+# Base case A's fast gas step comes from its Courant target (controlDict
+# adjustTimeStep, maxCo 6.5, maxDeltaT 1e-3 s; at 16 m/s:
+# coupled_fastCourant.sh), multiRate off (no particle qualified for free
+# flight over its gas step).  Case B's fast setting keeps its gas step (its
+# Courant number) and multiRate on (its 5e-5 s step frees particles).
 #------------------------------------------------------------------------------
 . "$PNEUBEND_DIR/tests/cases/coupled_functions"
 for c in baseCaseA verificationCaseB; do
@@ -53,9 +57,14 @@ runSetting baseCaseA reference || true
 runSetting baseCaseA fast || true
 runSetting verificationCaseB fast || true
 expect baseCaseA.reference 0.0001 1e-06 off
-expect baseCaseA.fast 0.001 4e-06 on
+expect baseCaseA.fast 0.001 4e-06 off
 expect verificationCaseB.fast 5e-05 2.5e-06 on
 check "baseCaseA.fast: dragSource semiImplicit" "grep -q 'dragSource semiImplicit' baseCaseA.fast/log.pneuBendFoam"
+# (the coarse mesh at 11.9 m/s: Co about 3, below the target, so the step
+# stays maxDeltaT = 1e-3 s and the 20 steps above hold)
+check "baseCaseA.fast: gas step from the Courant target 6.5, 1e-3 s at most, in DEM sub-steps" \
+    "grep -q 'Gas step from the Courant target: maxCo 6.5, maxDeltaT 0.001 s, whole DEM sub-steps of 4e-06 s' baseCaseA.fast/log.pneuBendFoam"
+check "baseCaseA.reference: fixed gas step" "! grep -q 'Gas step from the Courant target' baseCaseA.reference/log.pneuBendFoam"
 check "baseCaseA.reference: dragSource explicit" "grep -q 'dragSource explicit' baseCaseA.reference/log.pneuBendFoam"
 check "verificationCaseB.fast: particles in free flight (multi-rate), dragSource explicit" "grep -q 'in free flight' verificationCaseB.fast/log.pneuBendFoam && grep -q 'dragSource explicit' verificationCaseB.fast/log.pneuBendFoam"
 for d in baseCaseA.reference baseCaseA.fast verificationCaseB.fast; do

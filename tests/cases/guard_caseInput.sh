@@ -271,6 +271,8 @@ foam | S rho 0 constant/transportProperties | Entry 'rho' in .*transportProperti
 foam | S value '(0 -9.81)' constant/g     | Entry 'value' in .*constant/g"? = \( 0 -9.81 \) is not a vector \(x y z\)
 foam | S PIMPLE/nCorrectors 0 system/fvSolution | Entries 'nOuterCorrectors' \(1\) and 'nCorrectors' \(0\) in .* must be >= 1
 foam | A PIMPLE/maxCourantDivergence 1 system/fvSolution | Entry 'maxCourantDivergence' in .* must be > 1
+foam | A PIMPLE/maxPressureDropSwing 0 system/fvSolution | Entry 'maxPressureDropSwing' in .* must be > 0
+foam | A PIMPLE/pressureDropSwingWindow 2 system/fvSolution | Entry 'pressureDropSwingWindow' in .* must be >= 3 gas steps
 foam | S solvers/p_rgh/solver PCGG system/fvSolution | Unknown symmetric matrix solver type PCGG
 foam | S ddtSchemes/default Euler2 system/fvSchemes | Unknown ddt type Euler2
 foam | S RAS/RASModel kOmegaWrong constant/turbulenceProperties | Unknown RASModel type kOmegaWrong

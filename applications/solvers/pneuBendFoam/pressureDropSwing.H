@@ -26,19 +26,23 @@ Description
     Data (base case A, speed fast's DEM step and drag source, particles from
     t = 0.2 s; benchmarks/speedAccuracy/results/fastCourant16.md): at 16 m/s
     and the fixed 1e-3 s step (Co 8.2) dp alternated between about 40 and
-    470 Pa: s/dp 0.17 over the first 0.05 s of particles, 0.74 after
-    0.1 s, 1.2-1.5 from 0.2 s on.  Steady runs: 16 m/s at the Courant target
-    6.5 (0.84 ms): 1e-3 with particles, 2e-4 the gas alone; 11.9 m/s at
-    1e-3 s (Co 6.1): see the results file; the gas alone at 16 m/s and Co 8
-    (a noisy but still accurate gas, mean within 0.1 %): 0.06-0.08.  The
-    default limit 0.1 trips the oscillating run within 0.05 s of the
-    particles' arrival and lies above every steady run and the noisy gas.
+    470 Pa from step to step: s/dp 0.17 over the first 0.05 s of particles,
+    0.74 after 0.1 s, 1.2-1.5 from 0.2 s on.  Steady: 16 m/s at the Courant
+    target 6.5 (0.84 ms), s/dp 0.001 with particles and 2e-4 the gas alone;
+    11.9 m/s at 1e-3 s (Co 6), see the results file; the gas alone at 16 m/s
+    and Co 8 after its first flow-through (noisy, 10 Pa from step to step,
+    its mean within 0.1 % of the steady gas at Co 6.5):
+    0.06-0.08.  The default limit 0.1 trips the oscillating run within 0.05 s
+    of the particles' arrival and lies above every steady run and the noisy
+    gas.
 
     Why a FatalError, not a warning: the oscillation does not heal (it grew
-    from 0.17 to 1.5 over 0.4 s), its mean dp is wrong (255 Pa against the
-    steady 200-240 of the same window) and a warning is lost in a log of
-    thousands of steps (the Courant warning of the first step was the only
-    sign in the run of the issue).
+    from 0.17 to 1.5 over 0.4 s); its mean over every step stays near the
+    steady one (253 against 256 Pa), but every output that samples it is
+    wrong (pressureDrop.dat every 10 steps took one phase: mean 66 Pa, where
+    the issue's 3 s run read 51) and the particles see a gas that alternates
+    each step; and a warning is lost in a log of thousands of steps (the
+    Courant warning of the first step was that run's only sign).
 
     Not checked: the run's first flow-through time (the pipe's volume over
     the inflow rate) from its start, also after a restart, where the flow
