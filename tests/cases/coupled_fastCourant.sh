@@ -19,9 +19,9 @@
 #     1 % in the longer run, 6.466 of 6.5);
 #   - the write times hit exactly: time folders 0.1 and 0.2, their
 #     uniform/time value within 1e-12 s of it;
-#   - the steps between two write times differ by at most one DEM step
-#     apart from the Courant target's own changes: within a run of steps of
-#     the same Courant limit (logged), at most two lengths k and k - 1;
+#   - the steps towards a write time spread evenly: within a run of steps
+#     of the same Courant limit (logged, in whole DEM steps) towards the
+#     same write time, at most two lengths k and k - 1, none above it;
 #   - the pressure drop steady from step to step: from the guard's start
 #     (one flow-through time), its step-to-step swing over every 20-step
 #     window below 0.01 of the mean (pressureDrop.dat, every step; the
@@ -65,28 +65,31 @@ check(min(dt for _, dt, _ in steps) < 1e-3, 'the Courant target cut the step: %g
       % (min(dt for _, dt, _ in steps), max(dt for _, dt, _ in steps)))
 times = [float(x) for x in re.findall(r'^Time = (\S+)$', log, re.M)]
 cos = [float(x) for x in re.findall(r'^Courant Number mean: \S+ max: (\S+)', log, re.M)]
-# (the Courant number logged before step i+1 is the one of step i)
-late = [co for t, co in zip(times, cos[1:]) if t >= 0.05]
+# (one Courant number before the loop, then one before each step from the
+# last step's flux and step: the one of the step to times[i] is cos[i + 2])
+late = [co for t, co in zip(times, cos[2:]) if t >= 0.05]
 check(late and max(late) <= 6.5*1.02, 'Courant number from t = 0.05 s at most %.4g (6.5 x 1.02)' % max(late))
 for w in ('0.1', '0.2'):
     text = open(os.path.join(w, 'uniform', 'time')).read() if os.path.isfile(os.path.join(w, 'uniform', 'time')) else ''
     v = re.search(r'^value\s+(\S+);', text, re.M)
     check(v is not None and abs(float(v.group(1)) - float(w)) < 1e-12,
           'write time %s hit: value %s' % (w, v.group(1) if v else 'missing'))
-# Between changes of the Courant limit's whole DEM steps, at most two lengths
+# Towards one write time, while the Courant limit's whole DEM steps stay the
+# same, at most two lengths (the first logged step is setInitial's, which the
+# loop's first step sets again: the step to times[i] is steps[i + 1])
 runs, current, ok = [], [], True
-for k, dt, limit in steps:
-    m = int(limit/demStep*(1 + 1e-9))
-    if current and m != current[0][0]:
+for (k, dt, limit), t in zip(steps[1:], times):
+    m, interval = int(limit/demStep*(1 + 1e-9)), int((t - 1e-9)/0.1)
+    if current and (m, interval) != current[0][:2]:
         runs.append(current)
         current = []
-    current.append((m, k))
+    current.append((m, interval, k))
 runs.append(current)
 for r in runs:
-    ks = set(k for _, k in r)
+    ks = set(k for _, _, k in r)
     ok = ok and max(ks) <= r[0][0] and max(ks) - min(ks) <= 1
-check(ok, 'within each of %d runs of one Courant limit the steps differ by at most one DEM step, none above the limit'
-      % len(runs))
+check(ok, 'within each of %d runs of one Courant limit towards one write time the steps differ by at most one DEM'
+      ' step, none above the limit' % len(runs))
 
 start = float(re.search(r'Pressure-drop swing guard: .* from t = (\S+) s', log).group(1))
 rows = [l.split() for l in open('postProcessing/pressureDrop/0/pressureDrop.dat') if not l.startswith('#')]

@@ -16,7 +16,8 @@ Description
     - the write times (writeControl adjustable / adjustableRunTime) and the
       end time are hit exactly: the DEM steps left to the next of them are
       spread over the fewest gas steps that keep each within the Courant
-      limit (steps then differ by at most one DEM step).  OpenFOAM's
+      limit (while the limit stays, the steps to one target differ by at
+      most one DEM step).  OpenFOAM's
       Time::adjustDeltaT spreads the time to the next write evenly over
       whole gas steps, which is not a multiple of the DEM step; it is not
       used with a cloud.

@@ -70,7 +70,7 @@ Foam::pressureDropSwing::pressureDropSwing
     const surfaceScalarField& phi
 )
 :
-    dict_(pimpleDict),
+    dictName_(pimpleDict.name()),
     maxSwing_(pimpleDict.lookupOrDefault<scalar>("maxPressureDropSwing", 0.1)),
     window_(pimpleDict.lookupOrDefault<label>("pressureDropSwingWindow", 20)),
     rho_(rho),
@@ -78,15 +78,15 @@ Foam::pressureDropSwing::pressureDropSwing
 {
     if (!(maxSwing_ > 0))
     {
-        FatalIOErrorInFunction(dict_)
-            << "Entry 'maxPressureDropSwing' in " << dict_.name()
+        FatalIOErrorInFunction(pimpleDict)
+            << "Entry 'maxPressureDropSwing' in " << dictName_
             << " must be > 0 (default 0.1; a huge value switches the guard"
             << " off), found " << maxSwing_ << exit(FatalIOError);
     }
     if (window_ < 3)
     {
-        FatalIOErrorInFunction(dict_)
-            << "Entry 'pressureDropSwingWindow' in " << dict_.name()
+        FatalIOErrorInFunction(pimpleDict)
+            << "Entry 'pressureDropSwingWindow' in " << dictName_
             << " must be >= 3 gas steps (default 20), found " << window_
             << exit(FatalIOError);
     }
@@ -183,7 +183,7 @@ void Foam::pressureDropSwing::check
             << " between " << minDp << " and " << maxDp << " Pa, a mean"
             << " step-to-step swing of " << s << " Pa = " << s/scale
             << " of the mean pressure drop (limit "
-            << maxSwing_ << ", 'maxPressureDropSwing' in " << dict_.name()
+            << maxSwing_ << ", 'maxPressureDropSwing' in " << dictName_
             << "; a developed flow changes over many steps)." << nl
             << "    The maximum Courant number is " << CoNum << " at deltaT "
             << dt << " s.  Safe gas step: deltaT <= " << safeDeltaT

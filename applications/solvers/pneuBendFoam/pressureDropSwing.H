@@ -24,17 +24,19 @@ Description
     Courant number and the safe gas step.
 
     Data (base case A, speed fast's DEM step and drag source, particles from
-    t = 0.2 s; benchmarks/speedAccuracy/results/fastCourant16.md): at 16 m/s
-    and the fixed 1e-3 s step (Co 8.2) dp alternated between about 40 and
-    470 Pa from step to step: s/dp 0.17 over the first 0.05 s of particles,
-    0.74 after 0.1 s, 1.2-1.5 from 0.2 s on.  Steady: 16 m/s at the Courant
-    target 6.5 (0.84 ms), s/dp 0.001 with particles and 2e-4 the gas alone;
-    11.9 m/s at 1e-3 s (Co 6), see the results file; the gas alone at 16 m/s
-    and Co 8 after its first flow-through (noisy, 10 Pa from step to step,
-    its mean within 0.1 % of the steady gas at Co 6.5):
-    0.06-0.08.  The default limit 0.1 trips the oscillating run within 0.05 s
-    of the particles' arrival and lies above every steady run and the noisy
-    gas.
+    t = 0.2 s; benchmarks/speedAccuracy/results/fastCourant16.md; s/dp over
+    20-step windows): at 16 m/s and the fixed 1e-3 s step (Co 8.2) dp
+    alternated between about 40 and 470 Pa from step to step, s/dp past 0.1
+    from 0.022 s after the injection's start, 1.8 at 0.7 s.  Steady: 16 m/s
+    at the Courant target 6.5 (0.84 ms), at most 0.0015 with particles;
+    11.9 m/s at 1e-3 s (Co 6.08), at most 0.0022.  The gas alone at 16 m/s
+    and the fixed 1e-3 s (Co 8): 0.18 at one flow-through (the start from
+    rest not settled: it stops there), 0.05-0.085 from 0.15 s on (a noisy
+    gas, 10 Pa from step to step; its mean within 0.1 % of the steady gas
+    at Co 6.5).  The default limit 0.1 lies 45 times above the steady runs
+    and trips the oscillating run within 0.03 s of the particles' arrival;
+    a gas past the steady Courant number that is still unsettled after a
+    flow-through stops too, with the same safe step.
 
     Why a FatalError, not a warning: the oscillation does not heal (it grew
     from 0.17 to 1.5 over 0.4 s); its mean over every step stays near the
@@ -91,8 +93,9 @@ class pressureDropSwing
 {
     // Private Data
 
-        //- The dictionary of the entries (PIMPLE of fvSolution)
-        const dictionary& dict_;
+        //- The name of the entries' dictionary (PIMPLE of fvSolution;
+        //  pimpleControl::dict() is a copy, so not kept)
+        const fileName dictName_;
 
         //- Limit of the relative step-to-step swing
         scalar maxSwing_;
