@@ -28,7 +28,7 @@ Description
     20-step windows): at 16 m/s and the fixed 1e-3 s step (Co 8.2) dp
     alternated between about 40 and 470 Pa from step to step, s/dp past 0.1
     from 0.022 s after the injection's start, 1.8 at 0.7 s.  Steady: 16 m/s
-    at the Courant target 6.5 (0.84 ms), at most 0.0015 with particles;
+    at the Courant target 6.5 (0.78 ms), at most 0.0015 with particles;
     11.9 m/s at 1e-3 s (Co 6.08), at most 0.0022.  The gas alone at 16 m/s
     and the fixed 1e-3 s (Co 8): 0.18 at one flow-through (the start from
     rest not settled: it stops there), 0.05-0.085 from 0.15 s on (a noisy
