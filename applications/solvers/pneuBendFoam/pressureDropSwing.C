@@ -25,8 +25,11 @@ bool inflowOutflow
     scalar inArea = 0, outArea = 0, inP = 0, outP = 0, inFlux = 0;
     forAll(phi.boundaryField(), patchi)
     {
+        // (every processor the same patches: the coupled ones, processor
+        // patches among them, differ from processor to processor; a patch
+        // empty here is not empty elsewhere, and gSum is collective)
         const fvsPatchScalarField& phip = phi.boundaryField()[patchi];
-        if (phip.coupled() || phip.empty())
+        if (phip.coupled())
         {
             continue;
         }
