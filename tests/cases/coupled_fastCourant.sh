@@ -22,6 +22,9 @@
 #   - the steps towards a write time spread evenly: within a run of steps
 #     of the same Courant limit (logged, in whole DEM steps) towards the
 #     same write time, at most two lengths k and k - 1, none above it;
+#   - a restart from the write time 0.2 s continues exactly: the same gas
+#     steps and pressure drop (pressureDrop.dat, every column to its 8
+#     digits) as the straight run to 0.25 s;
 #   - the pressure drop steady from step to step: from the guard's start
 #     (one flow-through time), its step-to-step swing over every 20-step
 #     window below 0.01 of the mean (pressureDrop.dat, every step; the
@@ -43,6 +46,11 @@ analysis { windowStart 0; }
 EOF
 blockMesh > log.blockMesh 2>&1
 pneuBendFoam > log.pneuBendFoam 2>&1 || true
+# The restart from the write time 0.2 s (startFrom latestTime), to the end
+rm -rf ../restart
+mkdir ../restart
+cp -r 0 0.2 constant system ../restart/
+(cd ../restart && pneuBendFoam > log.pneuBendFoam 2>&1) || true
 "$PNEUBEND_PYTHON" - <<'PYEOF'
 import os, re, sys
 sys.path.insert(0, os.path.join(os.environ['PNEUBEND_DIR'], 'tests', 'cases'))
@@ -105,5 +113,14 @@ for j in range(20, len(dp) + 1):
 check(0 < worst < 0.01, 'pressure drop from t = %g s: largest step-to-step swing %.3g of the mean (< 0.01)'
       % (start, worst))
 print('     dp at the end %.1f Pa, %d gas steps, %d DEM sub-steps at the last' % (dp[-1], len(steps), steps[-1][0]))
+
+# The restart continues exactly: the same gas steps (time names) and every
+# column of pressureDrop.dat to its 8 digits
+straight = {r[0]: r for r in rows if float(r[0]) > 0.2}
+restart = [l.split() for l in open('../restart/postProcessing/pressureDrop/0.2/pressureDrop.dat')
+           if not l.startswith('#')] if os.path.isfile('../restart/postProcessing/pressureDrop/0.2/pressureDrop.dat') else []
+check(restart and len(restart) == len(straight) and all(straight.get(r[0]) == r for r in restart),
+      'the restart from 0.2 s: %d gas steps, each the straight run\'s time and pressure drop to 8 digits (%d after 0.2 s)'
+      % (len(restart), len(straight)))
 finish()
 PYEOF
