@@ -156,7 +156,6 @@ void DEMSystem::dropGhosts()
 void DEMSystem::stepDecomposed(double dt)
 {
     Decomposition& d = *decomposition_;
-    DomainExchange& exchange = *d.callbacks.exchange;
     prepare();
     ensureForces();
     const double halfStep = 0.5 * dt;
@@ -175,12 +174,10 @@ void DEMSystem::stepDecomposed(double dt)
         d.callbacks.departures(particles_, d.departures);
         const double halfSkin = 0.5 * settings_.skin;
         const bool localDue = needsRebuild_ || maxDisplacementSquared > halfSkin * halfSkin;
-        rebuild = exchange.anyOf(localDue || !d.departures.empty());
-        if (rebuild) {
-            beginDecomposedRebuild();
-        } else {
-            refreshGhosts();
-        }
+        // One exchange: the rebuild flag and the ghosts' motion together (the
+        // motion is used only when no process asks for a rebuild)
+        rebuild = refreshGhosts(localDue || !d.departures.empty());
+        if (rebuild) beginDecomposedRebuild();
     }
     {
         ScopedPhaseTimer timer(profile_.injection);
@@ -443,26 +440,42 @@ void DEMSystem::receiveGhosts()
     }
 }
 
-void DEMSystem::refreshGhosts()
+bool DEMSystem::refreshGhosts(bool rebuildWanted)
 {
+    // To every other rank: one byte, this process's wish for a rebuild, then
+    // (with valid ghost lists) the motion of the particles sent to it as
+    // ghosts at the last rebuild, in the same order. A rebuild anywhere
+    // discards the motion: the rebuild sends the ghosts afresh.
     Decomposition& d = *decomposition_;
-    if (!d.ghostListsValid) {
-        throw std::logic_error("DEMSystem (decomposed): a ghost refresh without ghost lists (a rebuild was due)");
-    }
+    const bool wanted = rebuildWanted || !d.ghostListsValid;
     const std::size_t ranks = static_cast<std::size_t>(d.processCount);
     for (std::size_t p = 0; p < ranks; ++p) {
         d.send[p].clear();
+        if (static_cast<int>(p) == d.rank) continue;
+        d.send[p].push_back(wanted ? 1 : 0);
+        if (wanted) continue;
         for (const std::uint32_t i : d.ghostSends[p]) putGhostMotion(d.send[p], particles_, i);
     }
     d.callbacks.exchange->exchangeBytes(d.send, d.received);
+    bool rebuild = wanted;
+    for (std::size_t from = 0; from < ranks && !rebuild; ++from) {
+        if (static_cast<int>(from) == d.rank) continue;
+        if (d.received[from].empty()) {
+            throw std::logic_error("DEMSystem (decomposed): rank " + std::to_string(from) +
+                                   " sent no rebuild flag");
+        }
+        rebuild = d.received[from][0] != 0;
+    }
+    if (rebuild) return true;
     for (std::size_t from = 0; from < ranks; ++from) {
         if (static_cast<int>(from) == d.rank) continue;
-        if (d.received[from].size() != d.ghostCount[from] * ghostMotionBytes) {
+        if (d.received[from].size() != 1 + d.ghostCount[from] * ghostMotionBytes) {
             throw std::logic_error("DEMSystem (decomposed): rank " + std::to_string(from) + " refreshed " +
-                                   std::to_string(d.received[from].size() / ghostMotionBytes) + " ghosts, " +
-                                   std::to_string(d.ghostCount[from]) + " expected");
+                                   std::to_string((d.received[from].size() - 1) / ghostMotionBytes) +
+                                   " ghosts, " + std::to_string(d.ghostCount[from]) + " expected");
         }
         ByteReader in(d.received[from]);
+        in.skip(1);
         const std::size_t end = d.ghostStart[from] + d.ghostCount[from];
         for (std::size_t g = d.ghostStart[from]; g < end; ++g) {
             particles_.position[g] = in.getVec();
@@ -471,6 +484,7 @@ void DEMSystem::refreshGhosts()
             particles_.kickVelocityChange[g] = in.getVec();
         }
     }
+    return false;
 }
 
 bool DEMSystem::injectDecomposed(double dt)

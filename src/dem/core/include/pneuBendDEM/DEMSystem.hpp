@@ -51,16 +51,18 @@
 // particle's contact forces are summed differs). Its step (DEMSystemDecomposition.cpp),
 // with the collective calls in capitals:
 //   1., 2. as above, over the owned particles
-//   3. departures (callback); the rebuild decision is global:
-//      ANYOF(needsRebuild_ || a particle moved > skin/2 || a departure here)
+//   3. departures (callback); the rebuild decision is global and travels with the ghost
+//      refresh in one EXCHANGEBYTES: to every other rank a flag (needsRebuild_ || a
+//      particle moved > skin/2 || a departure here || no valid ghost lists) and, without
+//      a flag here, the motion of the ghosts it holds of this process (position,
+//      velocity, angular velocity, kick velocity change); a flag anywhere means a rebuild
 //   4a. rebuild: the ghosts dropped (the contact histories captured by id first), leavers
 //      removed (local), the departures migrated (EXCHANGEBYTES: full state, the wall slots,
 //      the histories of their pairs, the adapter's payload; the receiver appends them as
 //      owned and keeps one history per pair), r_max made global (MAXOF), the spatial sort
 //      when due, the ghosts sent (EXCHANGEBYTES: every owned particle to the ranks that
 //      ghostRanks(x, r + r_max + skin) names) and appended
-//   4b. otherwise: the ghosts refreshed in place (EXCHANGEBYTES: position, velocity,
-//      angular velocity, kick velocity change of the particles sent at the last rebuild)
+//   4b. otherwise: the ghosts refreshed in place from 3.'s exchange
 //   5. injection: every process runs every injector (their state is replicated); each
 //      candidate's free-space answer is global (ANYOF: the rank that would own it checks
 //      its owned particles and ghosts, the walls and the step's earlier particles); every
@@ -71,7 +73,7 @@
 //      pair's spring; both evolve alike), their energy counts half and they are recorded
 //      where the owned member has the smaller id; wall contacts for owned particles only.
 //      Removals (outlets, wall box, penetration, removeByCoupling) stay local and drop the
-//      ghosts; the next step's ANYOF makes the rebuild global.
+//      ghosts; the next step's flags make the rebuild global.
 // The accounts, statistics and wear stay per process (sum them; the account's arrived and
 // departed entries cancel in the sum; ContactStatistics::steps and the injectors' counts
 // are the same on every process: do not sum those). Removal at an outlet or the wall box
@@ -309,7 +311,10 @@ private:
     void migrateDepartures();
     void sendGhosts();
     void receiveGhosts();
-    void refreshGhosts();
+    /// The step's one exchange without a rebuild: every process's wish for a rebuild
+    /// (`rebuildWanted`, or invalid ghost lists) and the ghosts' motion; true when any
+    /// process wants a rebuild (the motion is then not applied).
+    bool refreshGhosts(bool rebuildWanted);
     /// Every injector on every process; true if any particle was created (globally).
     bool injectDecomposed(double dt);
     void addCreatedParticles();
