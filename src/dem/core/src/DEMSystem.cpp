@@ -430,6 +430,41 @@ void DEMSystem::injectParticles(double dt)
     }
 }
 
+double DEMSystem::openStep(double dt)
+{
+    prepare();
+    ensureForces();
+    double maxDisplacementSquared = 0.0;
+    {
+        ScopedPhaseTimer timer(profile_.integration);
+        kick(0.5 * dt);
+        maxDisplacementSquared = drift(dt);
+    }
+    time_ += dt;
+    ++stepCount_;
+    return maxDisplacementSquared;
+}
+
+void DEMSystem::closeStep(double dt)
+{
+    evaluateExternalForces();
+    computeForces(dt, settings_.recordContactStatistics);
+    {
+        ScopedPhaseTimer timer(profile_.integration);
+        kick(0.5 * dt);
+    }
+    // (decomposed: local; needsRebuild_ makes the next step rebuild everywhere)
+    std::vector<std::size_t>& penetrated = wallContacts_.penetratedParticles();
+    if (!penetrated.empty()) {
+        std::sort(penetrated.begin(), penetrated.end());
+        penetrated.erase(std::unique(penetrated.begin(), penetrated.end()), penetrated.end());
+        for (std::size_t k = penetrated.size(); k-- > 0;) removeParticle(penetrated[k], -1, "penetrated wall");
+        penetrated.clear();
+    }
+    ++profile_.steps;
+    profile_.particleSteps += particles_.ownedCount();
+}
+
 void DEMSystem::step(double dt)
 {
     requirePositive("timeStep", dt);
@@ -437,17 +472,7 @@ void DEMSystem::step(double dt)
         stepDecomposed(dt);
         return;
     }
-    prepare();
-    ensureForces();
-    const double halfStep = 0.5 * dt;
-    double maxDisplacementSquared = 0.0;
-    {
-        ScopedPhaseTimer timer(profile_.integration);
-        kick(halfStep);
-        maxDisplacementSquared = drift(dt);
-    }
-    time_ += dt;
-    ++stepCount_;
+    const double maxDisplacementSquared = openStep(dt);
     const double halfSkin = 0.5 * settings_.skin;
     const bool rebuildDue = needsRebuild_ || maxDisplacementSquared > halfSkin * halfSkin;
     if (rebuildDue) {
@@ -463,21 +488,7 @@ void DEMSystem::step(double dt)
         ensureWallGrid(maxParticleRadius());
         if (rebuildDue || needsRebuild_) rebuildNeighbours(false);
     }
-    evaluateExternalForces();
-    computeForces(dt, settings_.recordContactStatistics);
-    {
-        ScopedPhaseTimer timer(profile_.integration);
-        kick(halfStep);
-    }
-    std::vector<std::size_t>& penetrated = wallContacts_.penetratedParticles();
-    if (!penetrated.empty()) {
-        std::sort(penetrated.begin(), penetrated.end());
-        penetrated.erase(std::unique(penetrated.begin(), penetrated.end()), penetrated.end());
-        for (std::size_t k = penetrated.size(); k-- > 0;) removeParticle(penetrated[k], -1, "penetrated wall");
-        penetrated.clear();
-    }
-    ++profile_.steps;
-    profile_.particleSteps += particles_.ownedCount();
+    closeStep(dt);
     if (multiRateActive_) ++outerSubStep_;
 }
 

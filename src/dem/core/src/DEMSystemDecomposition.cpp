@@ -156,17 +156,7 @@ void DEMSystem::dropGhosts()
 void DEMSystem::stepDecomposed(double dt)
 {
     Decomposition& d = *decomposition_;
-    prepare();
-    ensureForces();
-    const double halfStep = 0.5 * dt;
-    double maxDisplacementSquared = 0.0;
-    {
-        ScopedPhaseTimer timer(profile_.integration);
-        kick(halfStep);
-        maxDisplacementSquared = drift(dt);
-    }
-    time_ += dt;
-    ++stepCount_;
+    const double maxDisplacementSquared = openStep(dt);
     bool rebuild = false;
     {
         ScopedPhaseTimer timer(profile_.neighbourSearch);
@@ -196,21 +186,7 @@ void DEMSystem::stepDecomposed(double dt)
         ensureWallGrid(maxParticleRadius());
         if (rebuild) rebuildNeighbours(false);
     }
-    evaluateExternalForces();
-    computeForces(dt, settings_.recordContactStatistics);
-    {
-        ScopedPhaseTimer timer(profile_.integration);
-        kick(halfStep);
-    }
-    std::vector<std::size_t>& penetrated = wallContacts_.penetratedParticles();
-    if (!penetrated.empty()) {  // local: needsRebuild_ makes the next step rebuild everywhere
-        std::sort(penetrated.begin(), penetrated.end());
-        penetrated.erase(std::unique(penetrated.begin(), penetrated.end()), penetrated.end());
-        for (std::size_t k = penetrated.size(); k-- > 0;) removeParticle(penetrated[k], -1, "penetrated wall");
-        penetrated.clear();
-    }
-    ++profile_.steps;
-    profile_.particleSteps += particles_.ownedCount();
+    closeStep(dt);
 }
 
 void DEMSystem::beginDecomposedRebuild()

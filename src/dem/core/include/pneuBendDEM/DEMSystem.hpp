@@ -372,6 +372,13 @@ private:
     void contactForces(double tangentialIncrementTime);
     void evaluateExternalForces();
     void ensureForces();
+    /// A step's opening, serial and decomposed alike: the forces valid, the first half
+    /// kick and the drift, the clock advanced; returns the largest squared displacement
+    /// since the last neighbour build.
+    double openStep(double dt);
+    /// A step's closing: external and contact forces, the second half kick, the removal of
+    /// particles found behind the wall, the profile's step count.
+    void closeStep(double dt);
     double maxParticleRadius() const;
 
     DEMSettings settings_;
