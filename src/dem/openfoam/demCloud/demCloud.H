@@ -294,9 +294,10 @@ private:
         bool locatedInStep_;
 
         //- Decomposed run: particles sent to other processors and the DEM
-        //  wall time at the last decomposition report
-        label transfersSinceReport_;
-        scalar reportedWallTime_;
+        //  wall time at the last decomposition report (the report, also
+        //  written by the const end-of-run summary, restarts them)
+        mutable label transfersSinceReport_;
+        mutable scalar reportedWallTime_;
 
         // The sub-models
 
@@ -338,8 +339,9 @@ private:
         );
 
         //- Decomposed run: particles and ghosts per processor, transfers,
-        //  the DEM's load imbalance (every checkInterval gas steps)
-        void reportDecomposition();
+        //  the DEM's load imbalance (every checkInterval gas steps, and at
+        //  the end of the run)
+        void reportDecomposition() const;
 
         //- The mass account over all processors
         pneuBend::dem::MassAccount account() const;

@@ -156,7 +156,7 @@ void Foam::demCloud::findDepartures
 }
 
 
-void Foam::demCloud::reportDecomposition()
+void Foam::demCloud::reportDecomposition() const
 {
     if (!decomposition_)
     {
