@@ -47,10 +47,10 @@ void Foam::gasInterpolations::cellPoint::clear()
 
 void Foam::gasInterpolations::cellPoint::interpolate
 (
-    const std::size_t n,
+    const std::size_t,
     const std::uint64_t* ids,
     const double* x,
-    const std::vector<bool>& refreshed,
+    const std::vector<std::uint32_t>& refreshed,
     const std::vector<label>& cellOfId
 )
 {
@@ -64,12 +64,8 @@ void Foam::gasInterpolations::cellPoint::interpolate
     }
     // (the cloud's debug switch, DebugSwitches { demCloud 1; })
     const bool check = demCloud::debug;
-    for (std::size_t i = 0; i < n; ++i)
+    for (const std::uint32_t i : refreshed)
     {
-        if (!refreshed[i])
-        {
-            continue;
-        }
         // The particle's tetrahedron (its last one tried first) and the
         // weights of the cell and its three points
         const std::size_t id = std::size_t(ids[i]);

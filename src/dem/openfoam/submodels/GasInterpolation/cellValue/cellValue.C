@@ -36,10 +36,10 @@ void Foam::gasInterpolations::cellValue::prepare(const volVectorField& U)
 
 void Foam::gasInterpolations::cellValue::interpolate
 (
-    const std::size_t n,
+    const std::size_t,
     const std::uint64_t* ids,
     const double*,
-    const std::vector<bool>& refreshed,
+    const std::vector<std::uint32_t>& refreshed,
     const std::vector<label>& cellOfId
 )
 {
@@ -48,13 +48,10 @@ void Foam::gasInterpolations::cellValue::interpolate
         gasVelocityOfId_.resize(cellOfId.size(), Zero);
     }
     const volVectorField& U = *U_;
-    for (std::size_t i = 0; i < n; ++i)
+    for (const std::uint32_t i : refreshed)
     {
-        if (refreshed[i])
-        {
-            const std::size_t id = std::size_t(ids[i]);
-            gasVelocityOfId_[id] = U[cellOfId[id]];
-        }
+        const std::size_t id = std::size_t(ids[i]);
+        gasVelocityOfId_[id] = U[cellOfId[id]];
     }
 }
 

@@ -74,7 +74,7 @@ public:
             const std::size_t n,
             const std::uint64_t* ids,
             const double* x,
-            const std::vector<bool>& refreshed,
+            const std::vector<std::uint32_t>& refreshed,
             const std::vector<label>& cellOfId
         );
 };

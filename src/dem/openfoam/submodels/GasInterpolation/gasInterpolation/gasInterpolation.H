@@ -119,14 +119,16 @@ public:
         virtual void clear()
         {}
 
-        //- The gas velocity at the n particles (ids, positions x by 3)
-        //  refreshed by the particle tracking, in their cells
+        //- The gas velocity at the particles of the indices refreshed
+        //  (ascending, below n; ids, positions x by 3) that the particle
+        //  tracking has just located, in their cells (one pass over the
+        //  list: nothing between refreshes)
         virtual void interpolate
         (
             const std::size_t n,
             const std::uint64_t* ids,
             const double* x,
-            const std::vector<bool>& refreshed,
+            const std::vector<std::uint32_t>& refreshed,
             const std::vector<label>& cellOfId
         ) = 0;
 

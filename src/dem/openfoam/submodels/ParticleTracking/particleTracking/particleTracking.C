@@ -15,6 +15,7 @@ Foam::particleTracking::particleTracking(const fvMesh& mesh)
     mesh_(mesh),
     patchKind_(mesh.boundaryMesh().size(), 0),
     patchToProc_(Pstream::nProcs(), -1),
+    magSf_(mag(mesh.faceAreas())),
     walkMoves_(0),
     injectionWalks_(0),
     lastNewParticleCell_(-1),
@@ -56,7 +57,7 @@ Foam::label Foam::particleTracking::walk(const point& x, label celli)
             {
                 continue;
             }
-            const scalar d = ((x - Cf[facei]) & Sf[facei])/mag(Sf[facei]);
+            const scalar d = ((x - Cf[facei]) & Sf[facei])/magSf_[facei];
             const scalar outside = (own[facei] == celli ? d : -d);
             if (outside > worst)
             {
@@ -114,7 +115,7 @@ void Foam::particleTracking::checkBoundary
             continue;
         }
         // (boundary faces' area vectors point out of the mesh)
-        const scalar behind = ((x - Cf[facei]) & Sf[facei])/mag(Sf[facei]);
+        const scalar behind = ((x - Cf[facei]) & Sf[facei])/magSf_[facei];
         if (kind == 3)
         {
             if (behind > worstProcessor)
@@ -225,12 +226,11 @@ void Foam::particleTracking::locate
     const bool refreshAll
 )
 {
-    refreshed_.assign(n, refreshAll);
+    refreshed_.clear();
     for (std::size_t i = 0; i < n; ++i)
     {
         if (skip && skip[i])
         {
-            refreshed_[i] = false;
             continue;
         }
         const std::size_t id = std::size_t(ids[i]);
@@ -243,7 +243,7 @@ void Foam::particleTracking::locate
             const point position(x[3*i], x[3*i + 1], x[3*i + 2]);
             const label celli = locate(position, cellOfId_[id]);
             cellOfId_[id] = celli;
-            refreshed_[i] = true;
+            refreshed_.push_back(std::uint32_t(i));
             checkBoundary(ids[i], i, position, r[i], celli);
         }
     }
@@ -260,9 +260,13 @@ void Foam::particleTracking::locateNew
 )
 {
     locate(n, ids, x, r, skip, false);
+    refreshed_.clear();
     for (std::size_t i = 0; i < n; ++i)
     {
-        refreshed_[i] = !(skip && skip[i]);
+        if (!(skip && skip[i]))
+        {
+            refreshed_.push_back(std::uint32_t(i));
+        }
     }
 }
 

@@ -108,9 +108,13 @@ private:
         //- Cell of each particle by DEM id (-1: none)
         std::vector<label> cellOfId_;
 
-        //- Whether each particle (by index) was located in the last
+        //- The particles (indices, ascending) located in the last
         //  locate() call
-        std::vector<bool> refreshed_;
+        std::vector<std::uint32_t> refreshed_;
+
+        //- |Sf| of every face (the walk's and the boundary check's plane
+        //  distances; the mesh does not move)
+        const scalarField magSf_;
 
         // Counters of the run
 
@@ -200,7 +204,7 @@ public:
 
         //- Locates the n particles (ids, positions x by 3, radii r) not
         //  skipped: all with refreshAll, else only the new ones;
-        //  refreshed() says which; a located particle beyond a wall or
+        //  refreshed() lists them; a located particle beyond a wall or
         //  inlet face is listed in outside()
         void locate
         (
@@ -214,7 +218,7 @@ public:
 
         //- After the n particles were located in this DEM sub-step (and
         //  reordered, added or removed since): locates the new ones and
-        //  marks every one not skipped as refreshed
+        //  lists every one not skipped as refreshed
         void locateNew
         (
             const std::size_t n,
@@ -235,8 +239,10 @@ public:
             return cellOfId_;
         }
 
-        //- Whether particle i was located by the last locate(n, ...)
-        const std::vector<bool>& refreshed() const
+        //- The particles (indices, ascending) located by the last
+        //  locate(n, ...): between refreshes only the new ones, mostly
+        //  none, so that the interpolation passes over no particle
+        const std::vector<std::uint32_t>& refreshed() const
         {
             return refreshed_;
         }
