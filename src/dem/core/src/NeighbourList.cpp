@@ -145,16 +145,16 @@ void NeighbourList::buildPairs(const ParticleStore& particles, std::size_t index
         const std::int64_t cy = (cell / nx) % ny;
         const std::int64_t cz = cell / (nx * ny);
         const double reachI = particles.radius[i] + skin_;
-        for (std::int64_t dz = -1; dz <= 1; ++dz) {
-            const std::int64_t z = cz + dz;
-            if (z < 0 || z >= nz) continue;
-            for (std::int64_t dy = -1; dy <= 1; ++dy) {
-                const std::int64_t y = cy + dy;
-                if (y < 0 || y >= ny) continue;
-                for (std::int64_t dx = -1; dx <= 1; ++dx) {
-                    const std::int64_t xCell = cx + dx;
-                    if (xCell < 0 || xCell >= nx) continue;
-                    for (std::int64_t j = cellHead_[static_cast<std::size_t>((z * ny + y) * nx + xCell)]; j >= 0;
+        // The 27 cells clipped to the grid once, in the order z, y, x (the pairs' order, and
+        // so the force sums', is that of the cells)
+        const std::int64_t xFirst = std::max<std::int64_t>(cx - 1, 0), xLast = std::min(cx + 1, nx - 1);
+        const std::int64_t yFirst = std::max<std::int64_t>(cy - 1, 0), yLast = std::min(cy + 1, ny - 1);
+        const std::int64_t zFirst = std::max<std::int64_t>(cz - 1, 0), zLast = std::min(cz + 1, nz - 1);
+        for (std::int64_t z = zFirst; z <= zLast; ++z) {
+            for (std::int64_t y = yFirst; y <= yLast; ++y) {
+                const std::int64_t row = (z * ny + y) * nx;
+                for (std::int64_t xCell = xFirst; xCell <= xLast; ++xCell) {
+                    for (std::int64_t j = cellHead_[static_cast<std::size_t>(row + xCell)]; j >= 0;
                          j = nextInCell_[static_cast<std::size_t>(j)]) {
                         if (static_cast<std::size_t>(j) <= i) continue;
                         const double reach = reachI + particles.radius[static_cast<std::size_t>(j)];

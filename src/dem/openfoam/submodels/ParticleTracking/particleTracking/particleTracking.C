@@ -185,6 +185,23 @@ void Foam::particleTracking::setBoundaries
     if (inletPatch >= 0)
     {
         patchKind_[inletPatch] = 2;
+        // The first new particle's walk starts at the inlet's centre face
+        const polyPatch& inlet = mesh_.boundaryMesh()[inletPatch];
+        if (inlet.size() && lastNewParticleCell_ < 0)
+        {
+            const vectorField Cf(inlet.faceCentres());
+            const scalarField magSf(mag(vectorField(inlet.faceAreas())));
+            const point centre = sum(magSf*Cf)/sum(magSf);
+            label nearest = 0;
+            forAll(Cf, facei)
+            {
+                if (magSqr(Cf[facei] - centre) < magSqr(Cf[nearest] - centre))
+                {
+                    nearest = facei;
+                }
+            }
+            lastNewParticleCell_ = inlet.faceCells()[nearest];
+        }
     }
 }
 

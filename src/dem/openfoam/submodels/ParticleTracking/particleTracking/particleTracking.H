@@ -11,8 +11,12 @@ Description
     last cell: leave through the interior face whose plane the centre lies
     furthest outside of, until no such face is left.  A newly injected
     particle walks from the cell of the last new particle (the injector's
-    neighbourhood); the first one, and a walk that has not settled in 50
-    moves, use one global search (polyMesh::findCell, octree).  A centre
+    neighbourhood), the first one from the cell of the inlet face nearest
+    the inlet's centre (the global search's cell octree costs more than
+    thousands of walks: 1.3e8 instructions on the coarse base case's 3840
+    cells, benchmarks/coupledRun/results/kernelSpeed.md); without an inlet
+    face here the first one, and a walk that has not settled in 50 moves,
+    use one global search (polyMesh::findCell, octree).  A centre
     outside every cell (within the wall triangulation tolerance) keeps its
     last cell.  Every case is counted and reported at the end of the run.
     A particle is never without a cell.
