@@ -73,15 +73,18 @@ for file in uniform/demState uniform/demCloudState; do
     rm "$name/0.002/$file"
     expectStop "$name" "Restart from time 0.002: the cloud state .*$(basename "$file") is missing.*|restartParticles none"
 done
-for field in positions origId U d omega; do
+# (the positions: a restart reads the barycentric coordinates, or the legacy
+# positions the cloud writes beside them, cloudIO.C: only both missing stop it)
+for field in coordinates origId U d omega; do
     name=deleted.lagrangian.$field
     restartCase "$name"
     rm "$name/0.002/lagrangian/demCloud/$field"
+    [ "$field" = coordinates ] && rm -f "$name/0.002/lagrangian/demCloud/positions"
     expectStop "$name" "lagrangian field .*0.002/lagrangian/demCloud/$field\"? is missing"
 done
 restartCase deleted.lagrangian
 rm -r deleted.lagrangian/0.002/lagrangian
-expectStop deleted.lagrangian "lagrangian field .*0.002/lagrangian/demCloud/positions\"? is missing"
+expectStop deleted.lagrangian "lagrangian field .*0.002/lagrangian/demCloud/coordinates\"? is missing"
 restartCase mismatched.demCloudState
 cp straight/0.0018/uniform/demCloudState mismatched.demCloudState/0.002/uniform/
 expectStop mismatched.demCloudState "demCloudState\"? \([0-9]+ particle ids\) does not match .*demState"
