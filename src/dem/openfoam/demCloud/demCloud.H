@@ -344,7 +344,8 @@ private:
         );
 
         //- Decomposed run: particles and ghosts per processor, transfers,
-        //  the DEM's load imbalance (every checkInterval gas steps)
+        //  the DEM's load imbalance (every checkInterval gas steps, and at
+        //  the end of the run)
         void reportDecomposition() const;
 
         //- The mass account over all processors

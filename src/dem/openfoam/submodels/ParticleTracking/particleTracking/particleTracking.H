@@ -11,8 +11,12 @@ Description
     last cell: leave through the interior face whose plane the centre lies
     furthest outside of, until no such face is left.  A newly injected
     particle walks from the cell of the last new particle (the injector's
-    neighbourhood); the first one, and a walk that has not settled in 50
-    moves, use one global search (polyMesh::findCell, octree).  A centre
+    neighbourhood), the first one from the cell of the inlet face nearest
+    the inlet's centre (the global search's cell octree costs more than
+    thousands of walks: 1.3e8 instructions on the coarse base case's 3840
+    cells, benchmarks/coupledRun/results/kernelSpeed.md); without an inlet
+    face here the first one, and a walk that has not settled in 50 moves,
+    use one global search (polyMesh::findCell, octree).  A centre
     outside every cell (within the wall triangulation tolerance) keeps its
     last cell.  Every case is counted and reported at the end of the run.
     A particle is never without a cell.
@@ -108,9 +112,13 @@ private:
         //- Cell of each particle by DEM id (-1: none)
         std::vector<label> cellOfId_;
 
-        //- Whether each particle (by index) was located in the last
+        //- The particles (indices, ascending) located in the last
         //  locate() call
-        std::vector<bool> refreshed_;
+        std::vector<std::uint32_t> refreshed_;
+
+        //- |Sf| of every face (the walk's and the boundary check's plane
+        //  distances; the mesh does not move)
+        const scalarField magSf_;
 
         // Counters of the run
 
@@ -200,7 +208,7 @@ public:
 
         //- Locates the n particles (ids, positions x by 3, radii r) not
         //  skipped: all with refreshAll, else only the new ones;
-        //  refreshed() says which; a located particle beyond a wall or
+        //  refreshed() lists them; a located particle beyond a wall or
         //  inlet face is listed in outside()
         void locate
         (
@@ -214,7 +222,7 @@ public:
 
         //- After the n particles were located in this DEM sub-step (and
         //  reordered, added or removed since): locates the new ones and
-        //  marks every one not skipped as refreshed
+        //  lists every one not skipped as refreshed
         void locateNew
         (
             const std::size_t n,
@@ -235,8 +243,10 @@ public:
             return cellOfId_;
         }
 
-        //- Whether particle i was located by the last locate(n, ...)
-        const std::vector<bool>& refreshed() const
+        //- The particles (indices, ascending) located by the last
+        //  locate(n, ...): between refreshes only the new ones, mostly
+        //  none, so that the interpolation passes over no particle
+        const std::vector<std::uint32_t>& refreshed() const
         {
             return refreshed_;
         }
