@@ -105,6 +105,8 @@ Usage
 
 SourceFiles
     cloudAnalysis.C
+    cloudAnalysisDecomposed.C
+    cloudAnalysisStatistics.C
 
 \*---------------------------------------------------------------------------*/
 

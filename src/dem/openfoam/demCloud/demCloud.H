@@ -152,6 +152,7 @@ Usage
 SourceFiles
     demCloud.C
     demCloudIO.C
+    demCloudParallel.C
 
 \*---------------------------------------------------------------------------*/
 

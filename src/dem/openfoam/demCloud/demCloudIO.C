@@ -2,8 +2,9 @@
     pneuBend: CFD-DEM of dilute pneumatic conveying through pipe bends
 \*---------------------------------------------------------------------------*/
 
-// demCloud's output: the write-time fields and restart state, the run
-// profile and the end-of-run summary.
+// demCloud's output: the start-up report with the sub-step check, the
+// write-time fields and restart state, the run profile and the end-of-run
+// summary.
 
 #include "demCloud.H"
 #include "demCoreBridge.H"
@@ -14,6 +15,61 @@
 
 #include <cmath>
 #include <sstream>
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::demCloud::checkTimeStep
+(
+    const labelList& wallPatches,
+    const wordList& outletNames,
+    const label inletPatch,
+    const scalar inletArea,
+    const pneuBend::coupling::InjectionData& injection
+)
+{
+    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+    const pneuBend::dem::TimeStepReport ts =
+        core_->checkTimeStep(timeStep_, maxImpactSpeed_);
+
+    Info<< "demCloud " << cloudName_ << ": coupling "
+        << coupling_->type() << ", interpolation "
+        << interpolation_->type() << " every "
+        << interpolationInterval_ << " DEM sub-step(s) ('interpolationInterval'"
+        << "), drag law " << drag_->type() << " every sub-step" << nl
+        << "    walls: " << core_->wallFacetCount() << " facets of patches "
+        << UIndirectList<word>(patches.names(), wallPatches) << nl
+        << "    outlets: " << outletNames << nl
+        << "    injection at patch " << patches[inletPatch].name()
+        << " (area " << inletArea << " m^2): " << injection.massFlowRate
+        << " kg/s from t = " << injectionStartTime_ << " s, radius "
+        << injection.minRadius << " .. " << injection.maxRadius << " m" << nl
+        << "    gas rho = " << rhoGas_ << " kg/m^3, mu = " << muGas_
+        << " Pa s" << nl
+        << "    DEM sub-step " << timeStep_ << " s: Rayleigh time "
+        << ts.rayleighTime << " s (dt/T_R = " << ts.rayleighRatio
+        << "), Hertz contact time at " << maxImpactSpeed_ << " m/s "
+        << ts.contactTime << " s (" << ts.stepsPerContact
+        << " sub-steps per contact)" << endl;
+
+    if (ts.status == pneuBend::dem::TimeStepReport::Status::error)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Entry 'timeStep' in " << dict_.name() << " = " << timeStep_
+            << " is too large: " << ts.message.c_str() << nl
+            << "    (limits: dt <= 0.3 T_R and >= 10 sub-steps per contact)"
+            << exit(FatalIOError);
+    }
+    else if (ts.status == pneuBend::dem::TimeStepReport::Status::warning)
+    {
+        WarningInFunction
+            << "DEM sub-step " << timeStep_ << " s is marginal: "
+            << ts.message.c_str() << nl
+            << "    (recommended: dt <= 0.2 T_R and >= 20 sub-steps per"
+            << " contact)" << endl;
+    }
+}
+
+
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
