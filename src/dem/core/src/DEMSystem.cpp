@@ -405,11 +405,7 @@ void DEMSystem::injectParticles(double dt)
         // construction, FreeFlight.hpp, and are not visited.)
         nearInjectorBuffer_.clear();
         forEachSubStepped([&](std::size_t i) {
-            const Vec3 offset = particles_.position[i] - region.centre();
-            const double normalDistance = offset.dot(region.normal());
-            if (std::abs(normalDistance) > 2.0 * reach) return;
-            if ((offset - normalDistance * region.normal()).norm() > region.outerRadius() + reach) return;
-            nearInjectorBuffer_.push_back(i);
+            if (region.mayTouch(particles_.position[i], reach)) nearInjectorBuffer_.push_back(i);
         });
         createdBuffer_.clear();
         const std::size_t firstNew = 0;

@@ -479,11 +479,7 @@ bool DEMSystem::injectDecomposed(double dt)
         const double reach = injector.sizes().maxRadius() + maxParticleRadius();
         nearInjectorBuffer_.clear();
         for (std::size_t i = 0; i < particles_.size(); ++i) {
-            const Vec3 offset = particles_.position[i] - region.centre();
-            const double normalDistance = offset.dot(region.normal());
-            if (std::abs(normalDistance) > 2.0 * reach) continue;
-            if ((offset - normalDistance * region.normal()).norm() > region.outerRadius() + reach) continue;
-            nearInjectorBuffer_.push_back(i);
+            if (region.mayTouch(particles_.position[i], reach)) nearInjectorBuffer_.push_back(i);
         }
         createdBuffer_.clear();
         // The same answer everywhere: the rank that would own the candidate evaluates it

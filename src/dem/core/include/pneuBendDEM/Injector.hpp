@@ -16,6 +16,7 @@
 #include "pneuBendDEM/RandomGenerator.hpp"
 #include "pneuBendDEM/SizeDistribution.hpp"
 
+#include <cmath>
 #include <functional>
 #include <iosfwd>
 #include <string>
@@ -42,6 +43,16 @@ public:
     double area() const { return area_; }
     /// Largest distance of a region point from centre().
     double outerRadius() const { return outerRadius_; }
+    /// A particle centred at x may touch a new particle when its distance from the region's
+    /// plane is at most 2 reach and from its centre, in the plane, at most outerRadius() +
+    /// reach (reach: the largest new radius plus the largest present one).
+    bool mayTouch(const Vec3& x, double reach) const
+    {
+        const Vec3 offset = x - centre_;
+        const double normalDistance = offset.dot(normal_);
+        return std::abs(normalDistance) <= 2.0 * reach &&
+               (offset - normalDistance * normal_).norm() <= outerRadius_ + reach;
+    }
 
 private:
     InjectionRegion() = default;
