@@ -10,7 +10,8 @@
 # for a gas-only case).  Every processor writes its particles (lagrangian
 # fields and DEM state), and reconstructPar (which reconstructs the lagrangian fields with the gas fields in v1912; it has no -lagrangian option) gathers them.
 # A setting the decomposed DEM does not support stops the run with a
-# message naming the entry (concurrentDEM; multiRate), never silently.
+# message naming the entry (concurrentDEM), never silently (multiRate runs
+# decomposed: parallel_multiRate).
 # Case B (the mitre) runs decomposed too, its mass balanced.  The same case
 # without constant/cloudProperties runs the gas alone.
 #------------------------------------------------------------------------------
@@ -47,7 +48,7 @@ inDomain=$(grep -o ': [0-9]* in domain' log.parallel | tail -1 | awk '{print $2}
 echo "reconstructPar (fields and lagrangian): $n particles, as in the domain"
 
 # Not supported decomposed: stops with the entry named
-for setting in "concurrentDEM on" "multiRate on"; do
+for setting in "concurrentDEM on"; do
     set -- $setting
     cp constant/cloudProperties constant/cloudProperties.orig
     foamDictionary -entry "$1" -set "$2" constant/cloudProperties > /dev/null
@@ -59,12 +60,13 @@ for setting in "concurrentDEM on" "multiRate on"; do
     mv constant/cloudProperties.orig constant/cloudProperties
 done
 
-# Case B (the mitre, its exact wall), decomposed the same way: it runs
+# Case B (the mitre, its exact wall, multiRate on as at its fast setting),
+# decomposed the same way: it runs
 # with its particles and their mass account balances
 (
     mkdir caseB && cd caseB || exit 1
     coupledCase 4e-3 4e-3 verificationCaseB || exit 1
-    foamDictionary -entry multiRate -set off constant/cloudProperties > /dev/null
+    foamDictionary -entry multiRate -set on constant/cloudProperties > /dev/null
     cp ../system/decomposeParDict system/
     decomposePar > log.decomposePar 2>&1 || { tail log.decomposePar; exit 1; }
     "${mpi[@]}" pneuBendFoam -parallel > log.parallel 2>&1 || { tail -30 log.parallel; exit 1; }

@@ -1012,13 +1012,61 @@ TEST(Decomposition, SplitAndMergedStatesContinueTheRun)
     }
 }
 
-// What a decomposed run refuses: multi-rate stepping, a missing callback.
-TEST(Decomposition, RefusesWhatItDoesNotSupport)
+// Multi-rate stepping decomposed: a dilute gas in the drained box (most particles fly free
+// over an outer step of 50 sub-steps), on 2 and 3 slabs, against the serial multi-rate run.
+// Free flight and sub-stepping integrate gravity alike (no external force here: Verlet is
+// exact for a constant acceleration), so the runs differ at round-off although the
+// decomposed run frees fewer particles (none within reach of another domain): the same
+// tolerances as the dense gas. The decomposed run must free particles on the outer slabs
+// and never more particle-steps in total than serial. (The middle one of 3 slabs, 6.7 mm
+// wide, frees none: every centre in it is within 3.4 mm of a boundary, and the clearance
+// from another domain is r_i + r_max + the reaches, at least 2.5 mm + 0.3 mm here.)
+TEST(Decomposition, MultiRateGasMatchesSerial)
+{
+    for (const int processes : {2, 3}) {
+        std::vector<double> cuts;
+        for (int k = 1; k < processes; ++k) cuts.push_back(boxWidth * k / processes);
+        const std::vector<ParticleInit> gas = randomGas(40);
+        DEMSettings settings = quietSettings(Vec3(0, -9.81, 0));
+        settings.multiRate.enabled = true;
+        DEMSystem serial(settings);
+        configureGas(serial);
+        serial.addParticles(gas);
+        DecomposedRun run(Domains::slabsX(cuts), settings, configureGas);
+        run.addParticles(gas);
+        const double dt = 1e-6;
+        const std::size_t subSteps = 50, outerSteps = 80;
+        for (std::size_t k = 0; k < outerSteps; ++k) serial.advance(dt, subSteps);
+        run.parallel([&](int, DEMSystem& dem) {
+            for (std::size_t k = 0; k < outerSteps; ++k) dem.advance(dt, subSteps);
+        });
+        removeLeaversEverywhere(serial, run, dt);
+        std::uint64_t freeSteps = 0;
+        for (int r = 0; r < processes; ++r) {
+            const std::uint64_t steps = run.system(r).profile().freeParticleSteps;
+            std::cout << "rank " << r << ": " << steps << " free particle-steps of "
+                      << run.system(r).profile().particleSteps << '\n';
+            if (r == 0 || r == processes - 1) {
+                EXPECT_GT(steps, 0u) << "rank " << r;
+            }
+            freeSteps += steps;
+        }
+        std::cout << processes << " processes: " << freeSteps << " free particle-steps, serial "
+                  << serial.profile().freeParticleSteps << " of " << serial.profile().particleSteps << '\n';
+        EXPECT_LE(freeSteps, serial.profile().freeParticleSteps);
+        EXPECT_GT(serial.profile().freeParticleSteps, serial.profile().particleSteps / 4);
+        EXPECT_GT(run.arrivals.load(), 0);
+        expectGasAgrees(serial, run.systems(), dt,
+                        processes == 2 ? "multi-rate gas on 2 processes" : "multi-rate gas on 3 processes");
+    }
+}
+
+// What a decomposed run refuses: a missing callback.
+TEST(Decomposition, RefusesAMissingCallback)
 {
     ThreadHub hub(1);
     ThreadExchange exchange(hub, 0);
     DEMSettings settings = quietSettings(Vec3::Zero());
-    settings.multiRate.enabled = true;
     DecompositionCallbacks callbacks;
     callbacks.exchange = &exchange;
     callbacks.departures = [](const ParticleStore&, std::vector<Departure>&) {};
@@ -1026,14 +1074,6 @@ TEST(Decomposition, RefusesWhatItDoesNotSupport)
     callbacks.arrived = [](const ParticleStore&, std::size_t, int, const char*, std::size_t) {};
     callbacks.ghostRanks = [](const Vec3&, double, std::vector<int>&) {};
     callbacks.injectionRank = [](const Vec3&) { return 0; };
-    DEMSystem multiRate(settings);
-    try {
-        multiRate.setDecomposition(callbacks);
-        ADD_FAILURE() << "multi-rate stepping accepted";
-    } catch (const InvalidParameter& e) {
-        EXPECT_EQ(e.parameter(), "multiRate");
-    }
-    settings.multiRate.enabled = false;
     DEMSystem missing(settings);
     DecompositionCallbacks incomplete = callbacks;
     incomplete.ghostRanks = nullptr;

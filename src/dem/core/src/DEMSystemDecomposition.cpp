@@ -104,10 +104,6 @@ constexpr std::size_t ghostMotionBytes = 12 * sizeof(double);
 
 void DEMSystem::setDecomposition(DecompositionCallbacks callbacks)
 {
-    if (settings_.multiRate.enabled) {
-        throw InvalidParameter("multiRate", 1.0, "off in a decomposed run (multi-rate stepping is not supported "
-                                                 "decomposed yet)");
-    }
     if (stepCount_ != 0) throw std::logic_error("DEMSystem::setDecomposition: call it before the first step");
     if (!callbacks.exchange) throw InvalidParameter("decomposition.exchange", "no DomainExchange given");
     if (!callbacks.departures || !callbacks.departing || !callbacks.arrived || !callbacks.ghostRanks ||
@@ -187,6 +183,7 @@ void DEMSystem::stepDecomposed(double dt)
         if (rebuild) rebuildNeighbours(false);
     }
     closeStep(dt);
+    if (multiRateActive_) ++outerSubStep_;
 }
 
 void DEMSystem::beginDecomposedRebuild()
@@ -252,6 +249,10 @@ void DEMSystem::migrateDepartures()
     for (std::size_t k = indices.size(); k-- > 0;) {
         const std::size_t i = indices[k];
         const int to = departingRank(particles_.id[i]);
+        if (multiRateActive_ && particles_.freeFlight[i]) {
+            throw std::logic_error("DEMSystem (decomposed): particle " + std::to_string(particles_.id[i]) +
+                                   " left its domain while flying free (FreeFlight.hpp's domain clearance)");
+        }
         std::vector<char>& out = d.send[static_cast<std::size_t>(to)];
         std::uint64_t count = 0;
         std::memcpy(&count, out.data(), sizeof(count));
@@ -371,6 +372,9 @@ void DEMSystem::sendGhosts()
     const double extraReach = maxParticleRadius() + settings_.skin;
     const std::size_t owned = particles_.ownedCount();
     for (std::size_t i = 0; i < owned; ++i) {
+        // (a particle flying free over a multi-rate outer step is clear of the other domains
+        // by more than any contact reach there: FreeFlight.hpp; it sits at its end position)
+        if (multiRateActive_ && particles_.freeFlight[i]) continue;
         d.ranks.clear();
         d.callbacks.ghostRanks(particles_.position[i], particles_.radius[i] + extraReach, d.ranks);
         if (d.ranks.empty()) continue;

@@ -16,7 +16,7 @@ void MultiRateSettings::validate() const
 std::size_t FreeFlightClassifier::classify(ParticleStore& particles, const std::vector<std::uint8_t>& inContact,
                                            const WallMesh& walls, const std::vector<InjectionZone>& injection,
                                            const Vec3& gravity, double outerStep, const MultiRateSettings& settings,
-                                           const BendPipeSurface* smoothWall)
+                                           const BendPipeSurface* smoothWall, const RemoteParticles* remote)
 {
     const std::size_t n = particles.ownedCount();
     particles.freeFlight.assign(particles.size(), 0);
@@ -28,6 +28,11 @@ std::size_t FreeFlightClassifier::classify(ParticleStore& particles, const std::
     double maxSpeed = 0.0;
     for (std::size_t i = 0; i < particles.size(); ++i) maxSpeed = std::max(maxSpeed, particles.velocity[i].norm());
     for (const InjectionZone& zone : injection) maxSpeed = std::max(maxSpeed, zone.speed);
+    if (remote) maxSpeed = std::max(maxSpeed, remote->maxSpeed);
+    // (decomposed: the reach bound of any particle of another process, the ghosts included,
+    // whose external force is not sent)
+    const double remoteReach =
+        remote ? 2.0 * maxSpeed * T + 0.5 * remote->maxAcceleration * T * T + settings.margin : 0.0;
 
     // Reach of every particle over T: its own path bound if it has no contact, the
     // collision speed bound 2 v_max otherwise (thrownReach: also for every particle that
@@ -40,16 +45,19 @@ std::size_t FreeFlightClassifier::classify(ParticleStore& particles, const std::
             gravityMagnitude;
         return speed * T + 0.5 * acceleration * T * T + settings.margin;
     };
-    auto thrownReach = [&](std::size_t i) { return pathReach(i, 2.0 * maxSpeed); };
+    auto thrownReach = [&](std::size_t i) {
+        return remote && i >= n ? std::max(remoteReach, pathReach(i, 2.0 * maxSpeed)) : pathReach(i, 2.0 * maxSpeed);
+    };
     for (std::size_t i = 0; i < particles.size(); ++i) {
         const bool contact = i >= n || inContact[i] || particles.contactForce[i].squaredNorm() > 0.0;
         reach_[i] = contact ? thrownReach(i) : pathReach(i, particles.velocity[i].norm());
         maxRadius = std::max(maxRadius, particles.radius[i]);
     }
 
-    // Candidates: no contact, reach within the limit, inside the wall grid, clear of walls
-    // and of the injection zones
+    // Candidates: no contact, reach within the limit, inside the wall grid, clear of walls,
+    // of the injection zones and (decomposed) of the other domains
     const bool hasWalls = !smoothWall && walls.facetCount() > 0;
+
     for (std::size_t i = 0; i < n; ++i) {
         if (inContact[i] || particles.contactForce[i].squaredNorm() > 0.0) continue;
         if (reach_[i] > settings.maxReach) continue;
@@ -73,6 +81,7 @@ std::size_t FreeFlightClassifier::classify(ParticleStore& particles, const std::
             }
         }
         if (nearInjection) continue;
+        if (remote && remote->otherDomainWithin(x, clearance + remote->maxRadius + remoteReach)) continue;
         particles.freeFlight[i] = 1;
     }
 

@@ -1,6 +1,7 @@
 #include "bendGeometry.H"
 #include "IOdictionary.H"
 #include "Time.H"
+#include "mathematicalConstants.H"
 
 #include <cmath>
 
@@ -70,6 +71,32 @@ Foam::bendGeometry::bendGeometry(const objectRegistry& obr)
     r = 0.5*D;
     R = RbyD*D;
     mitre = RbyD == 0;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::bendGeometry::axialDistance(const point& p) const
+{
+    if (mitre)
+    {
+        return p.x() + p.y() < 0 ? Lh + p.x() : Lh + p.y();
+    }
+    if (p.x() < 0)
+    {
+        return Lh + p.x();
+    }
+    if (p.y() < R)
+    {
+        return Lh + R*std::atan2(p.x(), R - p.y());
+    }
+    return Lh + R*constant::mathematical::piByTwo + p.y() - R;
+}
+
+
+Foam::scalar Foam::bendGeometry::axialLength() const
+{
+    return Lh + R*constant::mathematical::piByTwo + Lv;
 }
 
 

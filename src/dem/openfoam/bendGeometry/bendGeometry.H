@@ -36,6 +36,7 @@ SourceFiles
 #define bendGeometry_H
 
 #include "objectRegistry.H"
+#include "point.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -66,6 +67,19 @@ public:
 
         //- Read system/bendGeometryDict of the case of obr
         explicit bendGeometry(const objectRegistry& obr);
+
+
+    // Member Functions
+
+        //- Distance along the pipe axis from the inlet [m] of the axial
+        //  position of p: x + Lh in the horizontal pipe, Lh + R theta in the
+        //  bend (theta = atan2(x, R - y)), Lh + R pi/2 + y - R in the
+        //  vertical pipe; the mitre: x + Lh before the mitre plane
+        //  (x + y < 0), Lh + y after it.  Total length axialLength().
+        scalar axialDistance(const point& p) const;
+
+        //- Length of the pipe axis, inlet to outlet [m]
+        scalar axialLength() const;
 };
 
 } // End namespace Foam

@@ -91,9 +91,15 @@ Description
     per processor, the transfers and the DEM's load imbalance
     (demCloudParallel.C, parallel/cloudDecomposition.H).  A restart state
     is written per processor; pneuBendDEMState -reconstruct / -decompose
-    merges or splits it for reconstructPar / decomposePar -time.  Not
-    decomposed: concurrentDEM and multiRate stop with a FatalIOError naming
-    the entry.
+    merges or splits it for reconstructPar / decomposePar -time.  multiRate
+    works decomposed: a particle flies free only if it is also clear of the
+    other processors' domains (pneuBendDEM/FreeFlight.hpp), so near the
+    processor boundaries fewer particles fly free than in serial.  Not
+    decomposed: concurrentDEM stops with a FatalIOError naming the entry
+    (the DEM's exchanges go through Pstream, whose request lists are not
+    thread-safe, and v1912 starts MPI with MPI_THREAD_SINGLE unless its
+    file handler needs threads: they cannot run on a thread beside the gas
+    solve's).
 
 Usage
     constant/cloudProperties (the keywords of the sub-models are described

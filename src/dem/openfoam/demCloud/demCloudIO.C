@@ -142,15 +142,18 @@ void Foam::demCloud::writeSummary() const
         << " s per simulated ms" << nl;
     tracking_.writeSummary();
     interpolation_->writeSummary();
+    // (decomposed: the impulses over all processors; the balance error is
+    // the global one already, momentumSource::checkBalance)
     Info<< "    total drag impulse on particles "
-        << source_->totalParticleImpulse()
+        << returnReduce(source_->totalParticleImpulse(), sumOp<vector>())
         << " N s; largest relative momentum-balance error "
         << source_->maxBalanceError() << nl;
     if (source_->semiImplicit())
     {
         Info<< "    semiImplicit: share of K (u^(n+1) - u^n) of particles"
             << " removed before they took it (concurrentDEM) "
-            << source_->undeliveredImpulse() << " N s" << nl;
+            << returnReduce(source_->undeliveredImpulse(), sumOp<vector>())
+            << " N s" << nl;
     }
     Info<< endl;
     // (unless the last check interval's report was just given)

@@ -139,8 +139,11 @@ void Foam::demCloud::findDepartures
     const double start = runProfile::wallClock();
     pneuBend::coupling::DEMCore& core = *core_;
     const std::size_t n = core.size();
-    source_->book(core, tracking_.cellOfId(), nullptr);
-    tracking_.locate(n, core.ids(), core.positions(), core.radii(), nullptr, true);
+    // (multiRate: the particles flying free are skipped as in computeDrag;
+    // they stay clear of the other processors, FreeFlight.hpp)
+    const std::uint8_t* skip = core.externalForceSkips();
+    source_->book(core, tracking_.cellOfId(), skip);
+    tracking_.locate(n, core.ids(), core.positions(), core.radii(), skip, true);
     locatedInStep_ = true;
     for (const particleTracking::departure& d : tracking_.departures())
     {
@@ -191,7 +194,15 @@ void Foam::demCloud::reportDecomposition() const
     reportedBytes_ = exchange.bytesSent();
     reportedReductions_ = exchange.reductions();
     reportedExchangeTime_ = exchange.seconds();
-    const scalar meanTime = sum(dem)/nProcs;
+    // The load imbalance is that of the work: the wall time less the
+    // exchanges, in which a processor waits for the slowest (with the
+    // waits every processor's wall time is the slowest's)
+    scalarList work(nProcs, Zero);
+    forAll(work, proci)
+    {
+        work[proci] = max(dem[proci] - waits[proci], scalar(0));
+    }
+    const scalar meanWork = sum(work)/nProcs;
     Info<< "demCloud " << cloudName_ << " decomposition: particles per"
         << " processor " << particles << ", ghosts " << ghosts << "; "
         << transfers << " particles moved between processors since the last"
@@ -199,8 +210,9 @@ void Foam::demCloud::reportDecomposition() const
         << bytes/max(exchanges, 1)/1024 << " kB (all processors) and "
         << reductions << " reductions taking " << waits << " s per processor"
         << " (waits included); DEM and coupling wall time per processor "
-        << dem
-        << " s (slowest/mean " << max(dem)/max(meanTime, VSMALL) << ")"
+        << dem << " s, of it work (without the exchanges) " << work
+        << " s (load imbalance: slowest/mean work "
+        << max(work)/max(meanWork, VSMALL) << ")"
         << endl;
 }
 

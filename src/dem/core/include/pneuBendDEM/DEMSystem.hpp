@@ -81,7 +81,10 @@
 // (migrations, injections), so a particle past an outlet may leave a few steps earlier or
 // later than in serial. checkState's energy criterion sees, per process, the energy that
 // owned-ghost contacts carry across the boundary; over the processes the ledgers sum to
-// serial's. Multi-rate stepping is not supported decomposed yet.
+// serial's. Multi-rate stepping decomposed: beginOuterStep makes v_max, the largest
+// acceleration bound and r_max global (three MAXOFs) and frees only particles clear of the
+// other domains (FreeFlight.hpp), so fewer particles fly free than in serial near the
+// boundaries; a free particle is never sent as a ghost and never departs.
 
 #include "pneuBendDEM/BendPipeSurface.hpp"
 #include "pneuBendDEM/ContactModel.hpp"

@@ -25,6 +25,13 @@
 // The wall search uses a copy of the walls whose search grid DEMSystem builds with the
 // reach r_max + skin + maxReach; a particle outside the grid box is never free.
 //
+// Decomposed (RemoteParticles): the ghosts present count as sub-stepped particles, v_max is
+// the largest speed on any process, and a candidate must also be clear of every other
+// process's domain by r_i + s_i + r_max + S, where S = 2 v_max T + 1/2 a_max T^2 + margin
+// bounds the reach of any particle there (a_max: the largest safety |F_ext|/m + |g| on any
+// process): no particle beyond this process's ghosts can reach it within T, it stays in its
+// domain, and it is never needed as a ghost over T (DEMSystem sends no free particle).
+//
 // The sub-steps never visit a free particle: beginOuterStep collects the indices of the
 // active (sub-stepped) particles once (again after removals or a spatial sort), and the kick,
 // drift, force zeroing, wall loop, injection overlap test and the core's external force
@@ -39,6 +46,7 @@
 #include "pneuBendDEM/WallMesh.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace pneuBend {
@@ -62,15 +70,26 @@ struct InjectionZone {
     double speed = 0.0;  ///< injection speed [m/s]
 };
 
+/// What a decomposed run's classification needs of the other processes (DEMSystem fills it).
+struct RemoteParticles {
+    double maxSpeed = 0.0;         ///< the largest particle speed on any process [m/s]
+    double maxAcceleration = 0.0;  ///< the largest safety |F_ext|/m + |g| on any process [m/s^2]
+    double maxRadius = 0.0;        ///< the largest radius on any process [m]
+    /// True when another process's domain comes within `reach` of x.
+    std::function<bool(const Vec3& x, double reach)> otherDomainWithin;
+};
+
 class FreeFlightClassifier {
 public:
     /// Sets particles.freeFlight[i] for the owned particles over an outer step T; returns
     /// the number of free particles. `inContact[i]` (owned size) marks particles with a
     /// contact now. Reuses its buffers: no allocation once warmed up. With `smoothWall`
-    /// (the exact bend pipe, BendPipeSurface.hpp) its distance replaces the facets'.
+    /// (the exact bend pipe, BendPipeSurface.hpp) its distance replaces the facets'. With
+    /// `remote` (a decomposed run) the ghosts and the other domains count as above.
     std::size_t classify(ParticleStore& particles, const std::vector<std::uint8_t>& inContact, const WallMesh& walls,
                          const std::vector<InjectionZone>& injection, const Vec3& gravity, double outerStep,
-                         const MultiRateSettings& settings, const BendPipeSurface* smoothWall = nullptr);
+                         const MultiRateSettings& settings, const BendPipeSurface* smoothWall = nullptr,
+                         const RemoteParticles* remote = nullptr);
 
 private:
     std::vector<double> reach_;

@@ -627,14 +627,17 @@ void Foam::momentumSource::checkBalance(const volVectorField& S)
 {
     const scalar dtf = mesh_.time().deltaTValue();
     const vector sourceImpulse = gSum(S.primitiveField()*mesh_.V())*dtf;
-    const scalar scale = max(mag(stepParticleImpulse_), VSMALL);
-    const scalar error = mag(sourceImpulse - stepParticleImpulse_)/scale;
-    if (mag(stepParticleImpulse_) > VSMALL)
+    // (decomposed: both over all processors)
+    const vector particleImpulse =
+        returnReduce(stepParticleImpulse_, sumOp<vector>());
+    const scalar scale = max(mag(particleImpulse), VSMALL);
+    const scalar error = mag(sourceImpulse - particleImpulse)/scale;
+    if (mag(particleImpulse) > VSMALL)
     {
         maxBalanceError_ = max(maxBalanceError_, error);
     }
     Info<< "demCloud momentum balance: drag impulse on particles "
-        << stepParticleImpulse_ << " N s, gas source integral "
+        << particleImpulse << " N s, gas source integral "
         << sourceImpulse << " N s, relative difference " << error
         << endl;
 }
