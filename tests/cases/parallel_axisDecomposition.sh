@@ -6,10 +6,12 @@
 # injected from t = 0, run to 0.06 s: the particles fill the horizontal
 # pipe only, the worst case for a cell-balanced cut (its cut lies in the
 # vertical pipe).
-#   - -np 2: equal cells (within one), processor 0 from the inlet, the
-#     processor boundary one pipe cross-section (at most twice the inlet's
-#     faces); with the particles of 0.02-0.06 s it reports their imbalance.
-#   - -np 2 -slabsPerProcessor 8 with the same particles: equal cells, and
+#   - -np 2: equal cells (within two cross-sections' cells), processor 0
+#     from the inlet, the processor boundary one whole pipe cross-section
+#     (its faces those of the inlet); with the particles of 0.02-0.06 s it
+#     reports their imbalance.
+#   - -np 2 -slabsPerProcessor 8 with the same particles: cells equal to
+#     10 %, every processor boundary a whole cross-section, and
 #     the particles balanced: the imbalance computed here independently
 #     (each particle of the DEM states to the processor of the cell whose
 #     centre is nearest) at most 1.25 where the plain cut's is above 1.6,
@@ -73,14 +75,22 @@ def imbalance(procs, times):
 
 plain = labels('cellDecomposition.plain')
 balanced = labels('cellDecomposition.balanced')
-for name, procs in (('plain', plain), ('balanced', balanced)):
+# (each cut moved to the nearest gap between two layers of cells: the
+# processor boundaries are whole cross-sections, the cells equal to within
+# a cross-section's per cut)
+for name, procs, log, spread in (('plain', plain, 'log.plain', 2*inletFaces),
+                                 ('balanced', balanced, 'log.balanced', 0.1*n/2)):
     cells = np.bincount(procs, minlength=2)
-    check(len(procs) == n and abs(cells[0] - cells[1]) <= 1, '%s: cells per processor %s' % (name, list(cells)))
+    check(len(procs) == n and abs(cells[0] - cells[1]) <= spread,
+          '%s: cells per processor %s (differing by at most %d)' % (name, list(cells), spread))
+    faces = int(re.search(r'(\d+) processor faces', open(log).read()).group(1))
+    check(faces > 0 and faces % inletFaces == 0,
+          '%s: %d processor faces, whole cross-sections of %d' % (name, faces, inletFaces))
 # the plain cut: processor 0 from the inlet, one cross-section between them
 inlet = centres[:, 0].argmin()
 check(plain[inlet] == 0, 'plain: the cell at the inlet on processor 0')
 faces = int(re.search(r'(\d+) processor faces', open('log.plain').read()).group(1))
-check(0 < faces <= 2*inletFaces, 'plain: %d processor faces (a cross-section has %d)' % (faces, inletFaces))
+check(faces == inletFaces, 'plain: %d processor faces, one cross-section (%d)' % (faces, inletFaces))
 times = ["0.02", "0.04", "0.06"]
 ratioPlain, countsPlain = imbalance(plain, times)
 ratioBalanced, countsBalanced = imbalance(balanced, times)

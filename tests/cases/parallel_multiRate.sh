@@ -8,17 +8,17 @@
 # (maxReach 4 mm, so that the injected particles at 7-10 m/s qualify), run
 #   serial, multiRate on   (the reference)
 #   serial, multiRate off  (what free flight changes)
-#   np 2 (the bend cut at 45 deg) and np 3 (the inlet cut in two as well:
-#   parallel_cloudAgreement's decompositions), multiRate on.
+#   np 3 (parallel_cloudAgreement's: the inlet cut in two halves, the pipe
+#   0.06 m downstream of it and the bend at 45 deg), multiRate on.
 # A decomposed run frees only particles clear of the other processor's
 # domain (pneuBendDEM/FreeFlight.hpp), a subset of serial's free ones, so
 # its trajectories lie between the two serial runs': every particle (by
 # id) must agree with the serial multi-rate run within the serial runs'
 # own difference (free flight's integration error, the only thing the
 # subsets change) plus the decomposed round-off of parallel_cloudAgreement
-# (1e-9 m, 1e-7 m/s); free particle-steps in the decomposed runs, no more
-# than serial's, fewer on 3 (whose cut through the inlet passes through the
-# injected particles, the ones that fly free); the same injected/exited/lost counts and the mass balance
+# (1e-9 m, 1e-7 m/s); free particle-steps in the decomposed run, fewer than
+# serial's (the cut through the inlet passes through the injected
+# particles, the ones that fly free); the same injected/exited/lost counts and the mass balance
 # closed; the momentum balance (drag on the particles against the gas
 # source) over all processors to round-off.
 #------------------------------------------------------------------------------
@@ -32,13 +32,13 @@ decomposableCase 0.02 0.02 || exit 1
 foamDictionary -entry multiRate -set on constant/cloudProperties > /dev/null
 foamDictionary -entry multiRateCoeffs -set "{ maxReach 4e-3; }" constant/cloudProperties > /dev/null
 cd .. || exit 1
-for run in serialOff np2 np3; do cp -r serial "$run"; done
+for run in serialOff np3; do cp -r serial "$run"; done
 foamDictionary -entry multiRate -set off serialOff/constant/cloudProperties > /dev/null
 
 for run in serial serialOff; do
     ( cd "$run" && pneuBendFoam > log.pneuBendFoam 2>&1 ) || { tail -30 "$run/log.pneuBendFoam"; fail "the $run run"; }
 done
-for np in 2 3; do
+for np in 3; do
     ( cd "np$np" && manualDecomposition "$np" ) || fail "decomposePar of np $np"
     ( cd "np$np" && mpirun --allow-run-as-root --oversubscribe -np "$np" pneuBendFoam -parallel \
           > log.pneuBendFoam 2>&1 < /dev/null ) \
@@ -56,7 +56,7 @@ def counts(log):
 def freeSteps(log):
     m = re.findall(r'\(([0-9.e+]+) particle-steps at the DEM sub-step, ([0-9.e+]+) of them in free flight', log)
     return float(m[-1][0]), float(m[-1][1])
-logs = {run: open('%s/log.pneuBendFoam' % run).read() for run in ('serial', 'serialOff', 'np2', 'np3')}
+logs = {run: open('%s/log.pneuBendFoam' % run).read() for run in ('serial', 'serialOff', 'np3')}
 serial = stateParticles(['serial/%s/uniform/demState' % t])
 off = stateParticles(['serialOff/%s/uniform/demState' % t])
 check(len(serial) > 300, 'serial: %d particles at t = %s s' % (len(serial), t))
@@ -67,7 +67,7 @@ check(same, 'serial, multiRate off: the same particles')
 dxOff = np.abs(off[:, 3:6] - serial[:, 3:6]).max() if same else 0.0
 dvOff = np.abs(off[:, 6:9] - serial[:, 6:9]).max() if same else 0.0
 print('serial multiRate off against on: %.3g m, %.3g m/s' % (dxOff, dvOff))
-for np_ in (2, 3):
+for np_ in (3,):
     log = logs['np%d' % np_]
     rows = stateParticles(sorted(glob.glob('np%d/processor*/%s/uniform/demState' % (np_, t))))
     same = rows.shape == serial.shape and np.array_equal(rows[:, 0], serial[:, 0])
@@ -81,16 +81,14 @@ for np_ in (2, 3):
           'np %d: in domain/injected/exited/lost/inlet %s, serial %s' % (np_, counts(log), counts(logs['serial'])))
     checkCloudBalances('np %d' % np_, log, len(rows))
     stepsNp, freeNp = freeSteps(log)
-    check(0 < freeNp <= free, 'np %d: %.4g particle-steps in free flight (serial %.4g)' % (np_, freeNp, free))
+    check(0 < freeNp < free, 'np %d: %.4g particle-steps in free flight, fewer than serial %.4g (those within '
+          'reach of another domain are sub-stepped)' % (np_, freeNp, free))
     moved = [int(m) for m in re.findall(r'(\d+) particles moved between processors', log)]
     check(sum(moved) > 0, 'np %d: %d particle transfers between processors' % (np_, sum(moved)))
-# np 3 cuts the inlet in two (z = 0): the injected particles, the free ones, straddle the
-# cut, and those within reach of the other half must be sub-stepped
-check(freeSteps(logs['np3'])[1] < free, 'np 3: fewer free particle-steps than serial (the inlet cut)')
 # the momentum balance over all processors (the drag impulse on the particles
 # against the gas source's integral: equal to round-off; once the master's
 # own impulse against the global integral, relative error up to 4)
-for run in ('serial', 'np2', 'np3'):
+for run in ('serial', 'np3'):
     error = float(re.findall(r'largest relative momentum-balance error ([0-9.eE+-]+)', logs[run])[-1])
     check(error < 1e-10, '%s: largest relative momentum-balance error %.3g (< 1e-10)' % (run, error))
 finish()

@@ -21,7 +21,10 @@ Description
 
     The cells are ordered by the axial distance of their centre from the
     inlet (bendGeometry::axialDistance) and cut into N x M slabs of equal
-    cell count (N processors, M slabs each):
+    cell count (N processors, M slabs each), each cut moved to the nearest
+    gap between two layers of cells (within a cross-section's cells, the
+    inlet patch's faces), so that every processor boundary is a clean pipe
+    cross-section:
       - M = 1 (the default, no particles needed): processor k holds the
         k-th slab, a contiguous stretch of the pipe; the processor
         boundaries are pipe cross-sections.
@@ -190,14 +193,52 @@ int main(int argc, char *argv[])
         order.begin(), order.end(),
         [&axial](label a, label b) { return axial[a] < axial[b]; }
     );
+    // Each cut at the widest gap in axial distance within a cross-section's
+    // cells (the inlet's faces) of the equal-cell position: between two
+    // layers of cells, so that the processor boundary is a clean pipe
+    // cross-section (a cut through a layer leaves a jagged interface, which
+    // slows the gas solve more than its extra faces suggest)
     const label nSlabs = nProcs*slabsPer;
+    const label inletPatch = mesh.boundaryMesh().findPatchID("inlet");
+    const label window =
+        inletPatch >= 0 ? mesh.boundaryMesh()[inletPatch].size() : 0;
+    labelList cut(nSlabs + 1);
+    cut[0] = 0;
+    cut[nSlabs] = nCells;
+    for (label k = 1; k < nSlabs; ++k)
+    {
+        const label target = label((k*nCells)/nSlabs);
+        label best = target;
+        scalar widest = -1;
+        const label lo = max(target - window, cut[k - 1] + 1);
+        const label hi = min(target + window, nCells - 1);
+        for (label i = lo; i <= hi; ++i)
+        {
+            const scalar gap = axial[order[i]] - axial[order[i - 1]];
+            // (the nearest to the target among equally wide gaps)
+            if
+            (
+                gap > widest*(1 + 1e-9)
+             || (gap >= widest*(1 - 1e-9) && mag(i - target) < mag(best - target))
+            )
+            {
+                widest = gap;
+                best = i;
+            }
+        }
+        cut[k] = best;
+    }
     labelList slabOfCell(nCells);
     scalarList slabLoad(nSlabs, Zero);
     scalarList slabFrom(nSlabs, GREAT), slabTo(nSlabs, -GREAT);
+    label slab = 0;
     for (label k = 0; k < nCells; ++k)
     {
+        while (k >= cut[slab + 1])
+        {
+            ++slab;
+        }
         const label celli = order[k];
-        const label slab = label((k*nSlabs)/nCells);
         slabOfCell[celli] = slab;
         slabLoad[slab] += load[celli];
         slabFrom[slab] = min(slabFrom[slab], axial[celli]);
