@@ -210,11 +210,22 @@ void writeAdapterState(const fileName& file, const adapterState& s)
 // The times to process: -time T, -latestTime, or every one with a state
 wordList selectTimes(const argList& args, const fileName& dir)
 {
+    const instantList all = Time::findTimes(dir);
     if (args.found("time"))
     {
-        return wordList(1, args.get<word>("time"));
+        // By value, as OpenFOAM's -time: "1.0" is the folder 1
+        const scalar value = args.get<scalar>("time");
+        for (const instant& t : all)
+        {
+            if (mag(t.value() - value) <= 1e-12*max(mag(value), scalar(1)))
+            {
+                return wordList(1, t.name());
+            }
+        }
+        FatalErrorInFunction
+            << "-time " << args.get<word>("time") << ": no time folder of"
+            << " that value in " << dir << exit(FatalError);
     }
-    const instantList all = Time::findTimes(dir);
     DynamicList<word> times;
     for (const instant& t : all)
     {
