@@ -57,7 +57,6 @@ std::size_t FreeFlightClassifier::classify(ParticleStore& particles, const std::
     // Candidates: no contact, reach within the limit, inside the wall grid, clear of walls,
     // of the injection zones and (decomposed) of the other domains
     const bool hasWalls = !smoothWall && walls.facetCount() > 0;
-
     for (std::size_t i = 0; i < n; ++i) {
         if (inContact[i] || particles.contactForce[i].squaredNorm() > 0.0) continue;
         if (reach_[i] > settings.maxReach) continue;
