@@ -32,8 +32,13 @@ Description
         mean count per cell over the times' lagrangian/<cloud>): the slabs
         go, heaviest particle load first, to the processor with the least
         particle load among those holding fewer than M, so every processor
-        holds the same number of cells and about the same number of
-        particles (a processor's cells then lie in M stretches).
+        holds about the same number of cells (to a cross-section's per cut)
+        and of particles (a processor's cells then lie in up to M
+        stretches).  Each extra cut costs the gas solve: on base case A
+        (benchmarks/coupledRun/results/decomposed.md) M = 2 balanced the
+        particles (DEM work 1.06x the mean against scotch's 1.3x) and came
+        level with scotch, M = 4 cut through layers was slower; it pays
+        where the particles are far from balanced.
 
     It prints per processor the cells, the particle share and its stretches
     of the pipe (axial distance / D), the processor faces, and the DEM's
