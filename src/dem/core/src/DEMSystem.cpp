@@ -537,27 +537,7 @@ void DEMSystem::beginOuterStep(double dt, std::size_t subSteps)
     }
     // Decomposed: the bounds over all processes (collective) and the other domains
     RemoteParticles remote;
-    if (decomposition_) {
-        Decomposition& d = *decomposition_;
-        double speed = 0.0, acceleration = 0.0;
-        const double gravityMagnitude = settings_.gravity.norm();
-        for (std::size_t i = 0; i < n; ++i) {
-            speed = std::max(speed, particles_.velocity[i].norm());
-            acceleration = std::max(acceleration, settings_.multiRate.accelerationSafety *
-                                                      particles_.externalForce[i].norm() * particles_.inverseMass[i]);
-        }
-        remote.maxSpeed = d.callbacks.exchange->maxOf(speed);
-        remote.maxAcceleration = d.callbacks.exchange->maxOf(acceleration) + gravityMagnitude;
-        remote.maxRadius = d.callbacks.exchange->maxOf(maxParticleRadius());
-        remote.otherDomainWithin = [&d](const Vec3& x, double reach) {
-            d.ranks.clear();
-            d.callbacks.ghostRanks(x, reach, d.ranks);
-            for (const int r : d.ranks) {
-                if (r != d.rank) return true;
-            }
-            return false;
-        };
-    }
+    if (decomposition_) remote = remoteParticles();
     freeFlightCount_ = freeFlightClassifier_.classify(particles_, inContactBuffer_, freeFlightWalls_, injectionZones_,
                                                       settings_.gravity, outerStep, settings_.multiRate,
                                                       bendPipe_.get(), decomposition_ ? &remote : nullptr);

@@ -141,6 +141,32 @@ ParticleId DEMSystem::skipParticleId()
     return nextId_++;
 }
 
+RemoteParticles DEMSystem::remoteParticles()
+{
+    // (collective: three MAXOFs, in beginOuterStep on every process alike)
+    Decomposition& d = *decomposition_;
+    const std::size_t n = particles_.ownedCount();
+    double speed = 0.0, acceleration = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        speed = std::max(speed, particles_.velocity[i].norm());
+        acceleration = std::max(acceleration, settings_.multiRate.accelerationSafety *
+                                                  particles_.externalForce[i].norm() * particles_.inverseMass[i]);
+    }
+    RemoteParticles remote;
+    remote.maxSpeed = d.callbacks.exchange->maxOf(speed);
+    remote.maxAcceleration = d.callbacks.exchange->maxOf(acceleration) + settings_.gravity.norm();
+    remote.maxRadius = d.callbacks.exchange->maxOf(maxParticleRadius());
+    remote.otherDomainWithin = [&d](const Vec3& x, double reach) {
+        d.ranks.clear();
+        d.callbacks.ghostRanks(x, reach, d.ranks);
+        for (const int r : d.ranks) {
+            if (r != d.rank) return true;
+        }
+        return false;
+    };
+    return remote;
+}
+
 void DEMSystem::dropGhosts()
 {
     captureHistories();

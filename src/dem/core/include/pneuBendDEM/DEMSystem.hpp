@@ -311,6 +311,9 @@ private:
     /// The collective part of a decomposed rebuild up to the lists: ghosts dropped,
     /// leavers removed, departures migrated, r_max made global, the sort, ghosts sent.
     void beginDecomposedRebuild();
+    /// Multi-rate stepping decomposed: v_max, the acceleration bound and r_max over all
+    /// processes (collective) and the test for another domain within reach (FreeFlight.hpp).
+    RemoteParticles remoteParticles();
     void migrateDepartures();
     void sendGhosts();
     void receiveGhosts();
