@@ -218,22 +218,37 @@ void WallMesh::candidateFacets(const Vec3& x, double reach, std::vector<std::uin
 
 int WallMesh::nearestFacetWithin(const Vec3& x, double maxDistance, double& distanceSquared) const
 {
+    double runnerUpSquared = 0.0;
+    return nearestFacetWithin(x, maxDistance, distanceSquared, runnerUpSquared);
+}
+
+int WallMesh::nearestFacetWithin(const Vec3& x, double maxDistance, double& distanceSquared,
+                                 double& runnerUpSquared) const
+{
     const std::int64_t cell = cellOf(x);
     distanceSquared = maxDistance * maxDistance;
+    runnerUpSquared = distanceSquared;
     if (cell < 0) return -1;
     int nearest = -1;
     for (std::uint32_t k = cellStart_[static_cast<std::size_t>(cell)]; k < cellStart_[static_cast<std::size_t>(cell) + 1];
          ++k) {
-        const WallFacet& facet = facets_[cellFacets_[k]];
-        FacetFeature feature;
-        const double d2 =
-            (closestPointOnTriangle(x, facet.vertexA, facet.vertexB, facet.vertexC, feature) - x).squaredNorm();
+        const double d2 = squaredDistanceToFacet(cellFacets_[k], x);
         if (d2 < distanceSquared) {
+            runnerUpSquared = distanceSquared;
             distanceSquared = d2;
             nearest = static_cast<int>(cellFacets_[k]);
+        } else if (d2 < runnerUpSquared) {
+            runnerUpSquared = d2;
         }
     }
     return nearest;
+}
+
+double WallMesh::squaredDistanceToFacet(std::size_t index, const Vec3& x) const
+{
+    const WallFacet& facet = facets_[index];
+    FacetFeature feature;
+    return (closestPointOnTriangle(x, facet.vertexA, facet.vertexB, facet.vertexC, feature) - x).squaredNorm();
 }
 
 double WallMesh::distanceToNearestFacet(const Vec3& x, double maxDistance) const
@@ -246,6 +261,24 @@ int WallMesh::nearestFacet(const Vec3& x, double maxDistance) const
 {
     double distanceSquared = 0.0;
     return nearestFacetWithin(x, maxDistance, distanceSquared);
+}
+
+int WallMesh::nearestFacetCached(const Vec3& x, NearestFacetCache& cache) const
+{
+    if (cache.facet >= 0) {
+        constexpr double margin = 1e-9;  // [m], NearestFacetCache.hpp
+        const double bound = cache.clearance - (x - cache.anchor).norm() - margin;
+        const double distanceSquared = squaredDistanceToFacet(static_cast<std::size_t>(cache.facet), x);
+        if (bound > 0.0 && distanceSquared < bound * bound && distanceSquared < reach_ * reach_) {
+            return cache.facet;
+        }
+    }
+    double nearestSquared = 0.0, runnerUpSquared = 0.0;
+    const int facet = nearestFacetWithin(x, reach_, nearestSquared, runnerUpSquared);
+    cache.anchor = x;
+    cache.clearance = std::sqrt(runnerUpSquared);
+    cache.facet = facet;
+    return facet;
 }
 
 } // namespace dem

@@ -11,6 +11,7 @@
 // written by the coupling); their sizes must only be changed through this class.
 // Capacity is reserved, so adding particles does not allocate per particle per step.
 
+#include "pneuBendDEM/NearestFacetCache.hpp"
 #include "pneuBendDEM/Types.hpp"
 
 #include <array>
@@ -28,6 +29,8 @@ struct WallContactSlot {
     Vec3 normal = Vec3::Zero();                  ///< contact normal (wall -> particle) last step
     Vec3 tangentialDisplacement = Vec3::Zero();  ///< accumulated tangential spring [m]
     bool active = false;
+    NearestFacetCache wearFace;                  ///< the wear face search's last answer (not state:
+                                                 ///< neither written nor sent)
 };
 
 /// Initial state of one particle (manual injection, tests, restart of a single particle).

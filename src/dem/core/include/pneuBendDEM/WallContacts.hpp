@@ -141,8 +141,10 @@ private:
                       const PairParameters& parameters, int face, int patch, const WallContactSlot* slots,
                       bool* slotTaken, WallContactSlot& newSlot, ContactRecorder& recorder,
                       double tangentialIncrementTime, double& elastic, double& maxRatio);
-    /// The wear face and patch of a contact at `point` (setWearFaces), else the given ones.
-    void wearFace(const Vec3& point, int& face, int& patch) const;
+    /// The wear face and patch of a contact at `point` (setWearFaces), else the given ones:
+    /// the nearest wear facet, the contact's cached one while it provably is (NearestFacetCache.hpp:
+    /// the search's answer, bit for bit).
+    void wearFace(const Vec3& point, NearestFacetCache& cache, int& face, int& patch) const;
 
     struct Candidate {
         Vec3 normal;
@@ -267,10 +269,10 @@ void WallContacts::clearHistories(ParticleStore& particles, const SubSteppedPart
     }
 }
 
-inline void WallContacts::wearFace(const Vec3& point, int& face, int& patch) const
+inline void WallContacts::wearFace(const Vec3& point, NearestFacetCache& cache, int& face, int& patch) const
 {
     if (!wearFaces_) return;
-    const int facet = wearFaces_->nearestFacet(point, wearFaces_->searchReach());
+    const int facet = wearFaces_->nearestFacetCached(point, cache);
     if (facet < 0) {
         face = -1;
         ++unmappedWearContacts_;
@@ -315,12 +317,13 @@ void WallContacts::applyContact(ParticleStore& particles, std::size_t i, const V
     newSlot.normal = normal;
     newSlot.tangentialDisplacement = tangentialDisplacement;
     newSlot.active = true;
+    newSlot.wearFace = onset ? NearestFacetCache{} : slots[match].wearFace;
     elastic += 0.4 * contact.elasticNormalForce * overlap;
     maxRatio = std::max(maxRatio, overlap / radius);
     normalForce_[i] += std::abs(contact.normalForce);
     if constexpr (record) {
         const Vec3 point = x - lever * normal;
-        wearFace(point, face, patch);
+        wearFace(point, newSlot.wearFace, face, patch);
         if (face >= 0) {
             recorder.recordWallWear(face, mass, contact.normalForce, normalVelocity, contact.tangentialForce,
                                     tangentialVelocity, tangentialIncrementTime, onset);

@@ -11,6 +11,7 @@
 // using the per-cell facet lists (each grid cell lists the facets within `reach` of the
 // cell box), so the cost does not grow with the wall size.
 
+#include "pneuBendDEM/NearestFacetCache.hpp"
 #include "pneuBendDEM/Types.hpp"
 
 #include <cstdint>
@@ -54,6 +55,11 @@ public:
     double distanceToNearestFacet(const Vec3& x, double maxDistance) const;
     /// Index of the facet nearest x if closer than maxDistance (<= searchReach()), else -1.
     int nearestFacet(const Vec3& x, double maxDistance) const;
+    /// nearestFacet(x, searchReach()), the cached facet while it provably is the answer
+    /// (NearestFacetCache.hpp), else by the search, which refills the cache.
+    int nearestFacetCached(const Vec3& x, NearestFacetCache& cache) const;
+    /// Squared distance from x to facet `index`, as the searches compute it.
+    double squaredDistanceToFacet(std::size_t index, const Vec3& x) const;
     /// True if x is inside the grid box (wall bounding box + reach).
     bool insideSearchBox(const Vec3& x) const;
 
@@ -71,6 +77,9 @@ private:
     std::int64_t cellOf(const Vec3& x) const;
     /// Index of the nearest facet closer than maxDistance (-1: none) and its squared distance.
     int nearestFacetWithin(const Vec3& x, double maxDistance, double& distanceSquared) const;
+    /// The same, and the squared distance of the next nearest (maxDistance^2 if none).
+    int nearestFacetWithin(const Vec3& x, double maxDistance, double& distanceSquared,
+                           double& runnerUpSquared) const;
 
     std::vector<WallFacet> facets_;
     std::size_t faceCount_ = 0;
