@@ -35,7 +35,7 @@ Foam::gasInterpolations::cellPoint::cellPoint(const fvMesh& mesh)
 
 void Foam::gasInterpolations::cellPoint::prepare(const volVectorField& U)
 {
-    interpolator_.reset(new interpolationCellPoint<vector>(U));
+    interpolator_.reset(new pointValueInterpolator(U));
 }
 
 
@@ -64,6 +64,8 @@ void Foam::gasInterpolations::cellPoint::interpolate
     }
     // (the cloud's debug switch, DebugSwitches { demCloud 1; })
     const bool check = demCloud::debug;
+    const volVectorField& cellValues = interpolator_->cellValues();
+    const pointVectorField& pointValues = interpolator_->pointValues();
     for (const std::uint32_t i : refreshed)
     {
         // The particle's tetrahedron (its last one tried first) and the
@@ -78,7 +80,14 @@ void Foam::gasInterpolations::cellPoint::interpolate
         ++tetSearches_;
         tetHintHits_ += (tetI == hint);
         vector& Ug = gasVelocityOfId_[id];
-        Ug = interpolator_->interpolate(weights, tetSearch_.tet(tetI));
+        // interpolationCellPoint::interpolate(weights, tet), its expression
+        // in its order, with the tetrahedron's points from the search
+        const triFace& triIs = tetSearch_.facePoints(tetI);
+        Ug =
+            cellValues[tetSearch_.cell(tetI)]*weights[0]
+          + pointValues[triIs[0]]*weights[1]
+          + pointValues[triIs[1]]*weights[2]
+          + pointValues[triIs[2]]*weights[3];
         if (check)
         {
             const vector UgFoam = interpolator_->interpolate(position, celli);

@@ -37,6 +37,7 @@ SourceFiles
 #include "gasInterpolation.H"
 #include "interpolationCellPoint.H"
 #include "cellPointTetSearch.H"
+#include "pointFields.H"
 
 #include <memory>
 
@@ -55,13 +56,40 @@ class cellPoint
 :
     public gasInterpolation
 {
+    // Private Classes
+
+        //- interpolationCellPoint with its point values readable, so that
+        //  an interpolation takes the tetrahedron's points from the search's
+        //  stored record instead of recomputing them from the face
+        class pointValueInterpolator
+        :
+            public interpolationCellPoint<vector>
+        {
+        public:
+
+            using interpolationCellPoint<vector>::interpolationCellPoint;
+
+            //- The cell values
+            const volVectorField& cellValues() const
+            {
+                return this->psi_;
+            }
+
+            //- The point values (volPointInterpolation of the cell values)
+            const pointVectorField& pointValues() const
+            {
+                return psip_;
+            }
+        };
+
+
     // Private Data
 
         //- The cells' tetrahedra
         cellPointTetSearch tetSearch_;
 
         //- The interpolator of the current DEM step's gas velocity
-        std::unique_ptr<interpolationCellPoint<vector>> interpolator_;
+        std::unique_ptr<pointValueInterpolator> interpolator_;
 
         //- Tetrahedron of each particle at its last interpolation, by id
         //  (-1: none)

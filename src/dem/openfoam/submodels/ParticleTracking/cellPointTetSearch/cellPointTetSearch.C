@@ -12,7 +12,8 @@ Foam::cellPointTetSearch::cellPointTetSearch(const polyMesh& mesh)
 :
     mesh_(mesh),
     cellTetStart_(mesh.nCells() + 1, 0),
-    tets_()
+    tets_(),
+    geometry_()
 {
     const faceList& faces = mesh.faces();
     const cellList& cells = mesh.cells();
@@ -36,6 +37,28 @@ Foam::cellPointTetSearch::cellPointTetSearch(const polyMesh& mesh)
             tets_[tetI++] = tetIs;
         }
     }
+    // pointToBarycentric's matrix, determinant and inverse, per tetrahedron
+    geometry_.setSize(tets_.size());
+    forAll(tets_, tetI)
+    {
+        const tetPointRef t = tets_[tetI].tet(mesh);
+        const vector e0(t.a() - t.d());
+        const vector e1(t.b() - t.d());
+        const vector e2(t.c() - t.d());
+        const tensor edges
+        (
+            e0.x(), e1.x(), e2.x(),
+            e0.y(), e1.y(), e2.y(),
+            e0.z(), e1.z(), e2.z()
+        );
+        tetGeometry& g = geometry_[tetI];
+        g.determinant = det(edges);
+        g.inverseEdges =
+            (mag(g.determinant) < SMALL ? tensor::zero : inv(edges, g.determinant));
+        g.fourthVertex = t.d();
+        g.facePoints = tets_[tetI].faceTriIs(mesh);
+        g.cell = tets_[tetI].cell();
+    }
 }
 
 
@@ -52,8 +75,21 @@ bool Foam::cellPointTetSearch::holds
     // cellPointWeight::findTetrahedron's test: a non-degenerate tetrahedron
     // and barycentric coordinates all above -tol (tol = SMALL)
     const scalar tol = cellPointWeight::tol;
-    const scalar det =
-        tets_[tetI].tet(mesh_).pointToBarycentric(position, weights);
+    // tetrahedron::pointToBarycentric with its matrix's inverse stored
+    const tetGeometry& g = geometry_[tetI];
+    const scalar det = g.determinant;
+    if (mag(det) < SMALL)
+    {
+        weights = barycentric(0.25, 0.25, 0.25, 0.25);
+    }
+    else
+    {
+        const vector res = g.inverseEdges & (position - g.fourthVertex);
+        weights[0] = res.x();
+        weights[1] = res.y();
+        weights[2] = res.z();
+        weights[3] = 1 - cmptSum(res);
+    }
     if (mag(det/cellVolume) > tol)
     {
         const scalar u = weights[0];

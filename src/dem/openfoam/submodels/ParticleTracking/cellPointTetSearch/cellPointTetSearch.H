@@ -23,6 +23,15 @@ Description
     the point to within SMALL, where the hint's tetrahedron is kept.  The
     demCloud debug switch compares every interpolation with OpenFOAM's.
 
+    What tetPointRef::pointToBarycentric and tetIndices::faceTriIs compute
+    from the mesh at every call (the face's base point and orientation, the
+    matrix of the edges to the fourth vertex, its determinant and inverse)
+    is computed once per tetrahedron and stored contiguously (about 120
+    bytes per tetrahedron), so a test of the hint is one 3 x 3 product from
+    one record instead of a walk through the face, point and cell-centre
+    lists; the arithmetic of each query is OpenFOAM's, in its order, so the
+    coordinates are the same bit for bit.
+
 Usage
     \verbatim
     cellPointTetSearch search(mesh);
@@ -43,6 +52,8 @@ SourceFiles
 #include "polyMesh.H"
 #include "tetIndices.H"
 #include "barycentric.H"
+#include "triFace.H"
+#include "tensor.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -63,6 +74,20 @@ class cellPointTetSearch
         //  tets_[cellTetStart_[i + 1] - 1], in cellTetIndices' order
         labelList cellTetStart_;
         List<tetIndices> tets_;
+
+        //- What a point's barycentric coordinates in a tetrahedron need:
+        //  pointToBarycentric's inverse of the edge matrix (a - d, b - d,
+        //  c - d), its fourth vertex d and determinant, and the points of
+        //  the cell-point interpolation (faceTriIs) with the cell
+        struct tetGeometry
+        {
+            tensor inverseEdges;
+            point fourthVertex;
+            scalar determinant;
+            triFace facePoints;
+            label cell;
+        };
+        List<tetGeometry> geometry_;
 
 
     // Private Member Functions
@@ -107,6 +132,20 @@ public:
         const tetIndices& tet(const label tetI) const
         {
             return tets_[tetI];
+        }
+
+        //- The mesh points of tetrahedron tetI's face triangle, as
+        //  tetIndices::faceTriIs gives them (the cell-point interpolation's
+        //  points for weights 1, 2, 3)
+        const triFace& facePoints(const label tetI) const
+        {
+            return geometry_[tetI].facePoints;
+        }
+
+        //- The cell of tetrahedron tetI (the weight 0 of the interpolation)
+        label cell(const label tetI) const
+        {
+            return geometry_[tetI].cell;
         }
 
         //- Number of tetrahedra of the mesh

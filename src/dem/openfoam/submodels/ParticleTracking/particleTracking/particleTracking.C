@@ -15,7 +15,9 @@ Foam::particleTracking::particleTracking(const fvMesh& mesh)
     mesh_(mesh),
     patchKind_(mesh.boundaryMesh().size(), 0),
     patchToProc_(Pstream::nProcs(), -1),
-    magSf_(mag(mesh.faceAreas())),
+    cellPlaneStart_(mesh.nCells() + 1, 0),
+    cellBoundaryStart_(mesh.nCells(), 0),
+    planes_(),
     walkMoves_(0),
     injectionWalks_(0),
     lastNewParticleCell_(-1),
@@ -32,6 +34,50 @@ Foam::particleTracking::particleTracking(const fvMesh& mesh)
             patchToProc_[ppp->neighbProcNo()] = pp.index();
         }
     }
+
+    // The cells' face records (interior faces first, each group in the
+    // cell's face order)
+    const cellList& cells = mesh.cells();
+    const vectorField& Cf = mesh.faceCentres();
+    const vectorField& Sf = mesh.faceAreas();
+    const scalarField magSf(mag(Sf));
+    const labelList& own = mesh.faceOwner();
+    const labelList& nei = mesh.faceNeighbour();
+    const label nInternal = mesh.nInternalFaces();
+    const polyBoundaryMesh& patches = mesh.boundaryMesh();
+    forAll(cells, celli)
+    {
+        cellPlaneStart_[celli + 1] = cellPlaneStart_[celli] + cells[celli].size();
+    }
+    planes_.setSize(cellPlaneStart_.last());
+    forAll(cells, celli)
+    {
+        label k = cellPlaneStart_[celli];
+        for (const label facei : cells[celli])
+        {
+            if (facei < nInternal)
+            {
+                const bool owned = (own[facei] == celli);
+                planes_[k++] = facePlane
+                {
+                    Cf[facei], Sf[facei], magSf[facei],
+                    owned ? nei[facei] : own[facei], label(owned)
+                };
+            }
+        }
+        cellBoundaryStart_[celli] = k;
+        for (const label facei : cells[celli])
+        {
+            if (facei >= nInternal)
+            {
+                planes_[k++] = facePlane
+                {
+                    Cf[facei], Sf[facei], magSf[facei],
+                    patches.whichPatch(facei), facei
+                };
+            }
+        }
+    }
 }
 
 
@@ -39,37 +85,28 @@ Foam::particleTracking::particleTracking(const fvMesh& mesh)
 
 Foam::label Foam::particleTracking::walk(const point& x, label celli)
 {
-    const cellList& cells = mesh_.cells();
-    const vectorField& Cf = mesh_.faceCentres();
-    const vectorField& Sf = mesh_.faceAreas();
-    const labelList& own = mesh_.faceOwner();
-    const labelList& nei = mesh_.faceNeighbour();
-    const label nInternal = mesh_.nInternalFaces();
-
     for (label move = 0; move < 50; ++move)
     {
         // Interior face whose plane x lies furthest outside of
         scalar worst = 0;
-        label exitFace = -1;
-        for (const label facei : cells[celli])
+        label exitPlane = -1;
+        const label end = cellBoundaryStart_[celli];
+        for (label k = cellPlaneStart_[celli]; k < end; ++k)
         {
-            if (facei >= nInternal)
-            {
-                continue;
-            }
-            const scalar d = ((x - Cf[facei]) & Sf[facei])/magSf_[facei];
-            const scalar outside = (own[facei] == celli ? d : -d);
+            const facePlane& f = planes_[k];
+            const scalar d = ((x - f.centre) & f.area)/f.magArea;
+            const scalar outside = (f.faceOrOwned ? d : -d);
             if (outside > worst)
             {
                 worst = outside;
-                exitFace = facei;
+                exitPlane = k;
             }
         }
-        if (exitFace < 0)
+        if (exitPlane < 0)
         {
             return celli;
         }
-        celli = (own[exitFace] == celli ? nei[exitFace] : own[exitFace]);
+        celli = planes_[exitPlane].across;
         ++walkMoves_;
     }
 
@@ -94,34 +131,29 @@ void Foam::particleTracking::checkBoundary
     const label celli
 )
 {
-    const vectorField& Cf = mesh_.faceCentres();
-    const vectorField& Sf = mesh_.faceAreas();
     const polyBoundaryMesh& patches = mesh_.boundaryMesh();
-    const label nInternal = mesh_.nInternalFaces();
     scalar worst = 0;
     label exitPatch = -1;
     scalar worstProcessor = 0;
     label processorFace = -1;
-    for (const label facei : mesh_.cells()[celli])
+    const label end = cellPlaneStart_[celli + 1];
+    for (label k = cellBoundaryStart_[celli]; k < end; ++k)
     {
-        if (facei < nInternal)
-        {
-            continue;
-        }
-        const label patchi = patches.whichPatch(facei);
+        const facePlane& f = planes_[k];
+        const label patchi = f.across;
         const label kind = patchKind_[patchi];
         if (kind == 0)
         {
             continue;
         }
         // (boundary faces' area vectors point out of the mesh)
-        const scalar behind = ((x - Cf[facei]) & Sf[facei])/magSf_[facei];
+        const scalar behind = ((x - f.centre) & f.area)/f.magArea;
         if (kind == 3)
         {
             if (behind > worstProcessor)
             {
                 worstProcessor = behind;
-                processorFace = facei;
+                processorFace = f.faceOrOwned;
             }
             continue;
         }

@@ -116,9 +116,31 @@ private:
         //  locate() call
         std::vector<std::uint32_t> refreshed_;
 
-        //- |Sf| of every face (the walk's and the boundary check's plane
-        //  distances; the mesh does not move)
-        const scalarField magSf_;
+        //- A face of a cell as the walk and the boundary check use it: its
+        //  centre, area vector and |area| (copies of the mesh's, so the
+        //  plane distance is the same arithmetic on the same values), and
+        //  what lies across it
+        struct facePlane
+        {
+            vector centre;
+            vector area;
+            scalar magArea;
+            //- Interior faces: the cell across; boundary faces: the patch
+            label across;
+            //- Boundary faces: the mesh face; interior faces: whether the
+            //  cell owns the face (1) or not (0)
+            label faceOrOwned;
+        };
+
+        //- The faces of cell i, contiguous and in cells()[i]'s order, the
+        //  interior ones in planes_[cellPlaneStart_[i]] ..
+        //  planes_[cellBoundaryStart_[i] - 1], then the boundary ones up to
+        //  planes_[cellPlaneStart_[i + 1] - 1] (the mesh does not move).
+        //  Both passes over a cell read one record per face instead of the
+        //  cell's face list and four mesh-wide face lists.
+        labelList cellPlaneStart_;
+        labelList cellBoundaryStart_;
+        List<facePlane> planes_;
 
         // Counters of the run
 
