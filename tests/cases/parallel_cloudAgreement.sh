@@ -11,7 +11,11 @@
 #   np 3: the inlet in two halves (z < 0, z > 0: each injects its own
 #         particles) and the pipe 0.06 m downstream of it (the injected
 #         particles cross it, and the line where the three meet), and the
-#         bend at 45 deg.
+#         bend at 45 deg;
+#   np 4: slabs along the pipe (the inlet's 60 mm, to x = -0.2 m, to the
+#         bend at 45 deg, the rest), so that processors 0 and 2, 1 and 3 lie
+#         far apart: the DEM's exchanges go between neighbours only, and the
+#         log must name 1, 2, 2 and 1 neighbours (np 2: 1 and 1; np 3: 2 each).
 # Checks against the serial run at t = 0.02 s (each processor's
 # uniform/demState, full precision): the same particles (ids), every
 # position within 1e-9 m and velocity within 1e-7 m/s (the gas is solved
@@ -29,12 +33,12 @@ command -v mpirun > /dev/null || { echo "SKIP: no mpirun"; exit 77; }
 mkdir serial && cd serial || exit 1
 decomposableCase 0.02 0.02 || exit 1
 cd .. || exit 1
-for np in 2 3; do cp -r serial np$np; done
+for np in 2 3 4; do cp -r serial np$np; done
 
 ( cd serial && pneuBendFoam > log.pneuBendFoam 2>&1 ) || { tail -30 serial/log.pneuBendFoam; fail "the serial run"; }
 
 mpi=(mpirun --allow-run-as-root --oversubscribe)
-for np in 2 3; do
+for np in 2 3 4; do
     ( cd "np$np" && manualDecomposition "$np" ) || fail "decomposePar of np $np"
     ( cd "np$np" && "${mpi[@]}" -np "$np" pneuBendFoam -parallel > log.pneuBendFoam 2>&1 ) \
         || { tail -30 "np$np/log.pneuBendFoam"; fail "the run on $np processors"; }
@@ -51,8 +55,13 @@ serial = stateParticles(['serial/%s/uniform/demState' % t])
 def counts(log):
     return re.findall(r'demCloud demCloud: (\d+) in domain, (\d+) injected, (\d+) exited, (\d+) lost, (\d+) back', log)[-1]
 check(len(serial) > 300, 'serial: %d particles at t = %s s' % (len(serial), t))
-for np_ in (2, 3):
+expectedNeighbours = {2: [1, 1], 3: [2, 2, 2], 4: [1, 2, 2, 1]}
+for np_ in (2, 3, 4):
     log = open('np%d/log.pneuBendFoam' % np_).read()
+    m = re.search(r'neighbours per processor:((?: \d+)+)', log)
+    neighbours = [int(n) for n in m.group(1).split()] if m else None
+    check(neighbours == expectedNeighbours[np_],
+          'np %d: DEM neighbours per processor %s (expected %s)' % (np_, neighbours, expectedNeighbours[np_]))
     states = sorted(glob.glob('np%d/processor*/%s/uniform/demState' % (np_, t)))
     check(len(states) == np_, 'np %d: a demState per processor (%d)' % (np_, len(states)))
     rows = stateParticles(states)

@@ -417,6 +417,9 @@ public:
         double minInjectableRadius() const;
         double maxInjectableRadius() const;
 
+        //- The neighbour lists' skin [m] (the ghosts' reach beyond the radii)
+        double skin() const;
+
 
     // State (full precision text)
 

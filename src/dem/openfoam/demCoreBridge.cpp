@@ -682,6 +682,12 @@ double DEMCore::maxInjectableRadius() const
 }
 
 
+double DEMCore::skin() const
+{
+    return impl_->system.settings().skin;
+}
+
+
 std::string DEMCore::writeState() const
 {
     std::ostringstream os;

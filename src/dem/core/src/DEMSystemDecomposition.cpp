@@ -312,6 +312,12 @@ void DEMSystem::migrateDepartures()
     }
     activeListStale_ = true;
     for (std::size_t p = 0; p < ranks; ++p) {
+        if (d.send[p].size() == sizeof(std::uint64_t) && d.historiesTo[p].empty()) {
+            // nothing for p: no message (an exchange may carry messages to the neighbour
+            // ranks only, DomainExchange.hpp)
+            d.send[p].clear();
+            continue;
+        }
         put(d.send[p], static_cast<std::uint64_t>(d.historiesTo[p].size()));
         for (const PairHistory& h : d.historiesTo[p]) {
             put(d.send[p], h.firstId);
@@ -323,7 +329,7 @@ void DEMSystem::migrateDepartures()
     d.callbacks.exchange->exchangeBytes(d.send, d.received);
     d.receivedHistories.clear();
     for (std::size_t from = 0; from < ranks; ++from) {
-        if (static_cast<int>(from) == d.rank) continue;
+        if (static_cast<int>(from) == d.rank || d.received[from].empty()) continue;
         ByteReader in(d.received[from]);
         const std::uint64_t count = in.get<std::uint64_t>();
         for (std::uint64_t k = 0; k < count; ++k) {
@@ -448,40 +454,29 @@ void DEMSystem::receiveGhosts()
 
 bool DEMSystem::refreshGhosts(bool rebuildWanted)
 {
-    // To every other rank: one byte, this process's wish for a rebuild, then
-    // (with valid ghost lists) the motion of the particles sent to it as
-    // ghosts at the last rebuild, in the same order. A rebuild anywhere
-    // discards the motion: the rebuild sends the ghosts afresh.
+    // The rebuild decision is global (a reduction of every process's wish); without a
+    // rebuild, to every rank it sends ghosts to: the motion of the particles sent to it as
+    // ghosts at the last rebuild, in the same order (no message to the others). A rebuild
+    // discards the motion: it sends the ghosts afresh.
     Decomposition& d = *decomposition_;
     const bool wanted = rebuildWanted || !d.ghostListsValid;
+    if (d.callbacks.exchange->anyOf(wanted)) return true;
     const std::size_t ranks = static_cast<std::size_t>(d.processCount);
     for (std::size_t p = 0; p < ranks; ++p) {
         d.send[p].clear();
         if (static_cast<int>(p) == d.rank) continue;
-        d.send[p].push_back(wanted ? 1 : 0);
-        if (wanted) continue;
         for (const std::uint32_t i : d.ghostSends[p]) putGhostMotion(d.send[p], particles_, i);
     }
     d.callbacks.exchange->exchangeBytes(d.send, d.received);
-    bool rebuild = wanted;
-    for (std::size_t from = 0; from < ranks && !rebuild; ++from) {
-        if (static_cast<int>(from) == d.rank) continue;
-        if (d.received[from].empty()) {
-            throw std::logic_error("DEMSystem (decomposed): rank " + std::to_string(from) +
-                                   " sent no rebuild flag");
-        }
-        rebuild = d.received[from][0] != 0;
-    }
-    if (rebuild) return true;
     for (std::size_t from = 0; from < ranks; ++from) {
         if (static_cast<int>(from) == d.rank) continue;
-        if (d.received[from].size() != 1 + d.ghostCount[from] * ghostMotionBytes) {
+        if (d.received[from].size() != d.ghostCount[from] * ghostMotionBytes) {
             throw std::logic_error("DEMSystem (decomposed): rank " + std::to_string(from) + " refreshed " +
-                                   std::to_string((d.received[from].size() - 1) / ghostMotionBytes) +
-                                   " ghosts, " + std::to_string(d.ghostCount[from]) + " expected");
+                                   std::to_string(d.received[from].size() / ghostMotionBytes) + " ghosts, " +
+                                   std::to_string(d.ghostCount[from]) + " expected");
         }
+        if (d.ghostCount[from] == 0) continue;
         ByteReader in(d.received[from]);
-        in.skip(1);
         const std::size_t end = d.ghostStart[from] + d.ghostCount[from];
         for (std::size_t g = d.ghostStart[from]; g < end; ++g) {
             particles_.position[g] = in.getVec();

@@ -77,6 +77,7 @@ Foam::demCloud::demCloud
     tracking_(U.mesh()),
     io_(U.mesh(), cloudName_, dict_),
     locatedInStep_(false),
+    ghostStray_(0),
     transfersSinceReport_(0),
     reportedWallTime_(0),
     reportedExchanges_(0),
@@ -295,6 +296,7 @@ void Foam::demCloud::construct(const vector& g)
     if (Pstream::parRun())
     {
         wear_->setGlobalFaceCounts(wallFaceCounts);
+        setDecompositionNeighbours();
     }
 }
 

@@ -300,6 +300,10 @@ private:
         //  check (decomposed run: before the step's rebuild)
         bool locatedInStep_;
 
+        //- Decomposed run: how far a centre may stray past its processor's
+        //  cells between two locations (the ghost reach covers it) [m]
+        scalar ghostStray_;
+
         //- Decomposed run: particles sent to other processors and the DEM
         //  wall time at the last decomposition report
         //  (the report's bookkeeping: mutable, the end-of-run summary is
@@ -342,6 +346,11 @@ private:
         //- Decomposed run: the cloud over the processors (after the
         //  geometry, before any particle is added; demCloudParallel.C)
         void decompose(const label inletPatch);
+
+        //- Decomposed run: the DEM's exchanges between neighbour processors
+        //  only, for the ghost reach of the particles and of the injector
+        //  (after the time step and the particles are known)
+        void setDecompositionNeighbours();
 
         //- Decomposed run: the particles that left this processor in the
         //  DEM sub-step's drift (located at the refresh sub-steps)

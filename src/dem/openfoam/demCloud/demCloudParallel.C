@@ -91,14 +91,15 @@ void Foam::demCloud::decompose(const label inletPatch)
     // sub-steps: in between a centre may stray past its processor's cells
     // by the distance it covers, bounded by twice maxImpactSpeed per
     // sub-step (the guard's bound on the speeds): the ghost reach covers it
+    // (ghostStray_ is set again when the time step is final:
+    // setDecompositionNeighbours)
     const cloudDecomposition& decomposition = *decomposition_;
-    const double stray =
-        (interpolationInterval_ - 1)*timeStep_*2*maxImpactSpeed_;
+    ghostStray_ = (interpolationInterval_ - 1)*timeStep_*2*maxImpactSpeed_;
     data.ghostRanks =
-        [&decomposition, stray]
+        [&decomposition, this]
         (const double* x, double reach, std::vector<int>& ranks)
         {
-            decomposition.ghostRanks(x, reach + stray, ranks);
+            decomposition.ghostRanks(x, reach + ghostStray_, ranks);
         };
     data.injectionRank =
         [&decomposition](const double* x)
@@ -120,6 +121,42 @@ void Foam::demCloud::decompose(const label inletPatch)
         << decomposition_->processorFaceCount() << " processor faces); each"
         << " owns the particles in its cells, with ghost copies of its"
         << " neighbours' within contact reach" << endl;
+}
+
+
+void Foam::demCloud::setDecompositionNeighbours()
+{
+    // The ghost reach of a particle i is r_i + r_max + skin (+ the stray):
+    // the neighbours are found for twice the largest, from the injector's
+    // largest radius and the particles' (manual or restarted); a larger one
+    // later stops the run (cloudDecomposition::ghostRanks)
+    ghostStray_ = (interpolationInterval_ - 1)*timeStep_*2*maxImpactSpeed_;
+    scalar maxRadius = core_->maxInjectableRadius();
+    for (std::size_t i = 0; i < core_->size(); ++i)
+    {
+        maxRadius = max(maxRadius, core_->radii()[i]);
+    }
+    reduce(maxRadius, maxOp<scalar>());
+    const scalar reach = 2*(2*maxRadius + core_->skin() + ghostStray_);
+    decomposition_->setNeighbourReach(reach);
+    labelList counts(Pstream::nProcs(), 0);
+    counts[Pstream::myProcNo()] = decomposition_->neighbourCount();
+    Pstream::gatherList(counts);
+    Info<< "demCloud " << cloudName_ << ": the DEM exchanges go between"
+        << " neighbour processors only (those within " << reach << " m of a"
+        << " processor's cells); neighbours per processor:";
+    if (counts.size() <= 32)
+    {
+        for (const label n : counts)
+        {
+            Info<< ' ' << n;
+        }
+    }
+    else
+    {
+        Info<< " " << min(counts) << " to " << max(counts);
+    }
+    Info<< endl;
 }
 
 

@@ -20,7 +20,8 @@ Foam::cloudDecomposition::cloudDecomposition
     mesh_(mesh),
     exchange_(),
     gridOrigin_(Zero),
-    binSize_(1)
+    binSize_(1),
+    neighbourReach_(0)
 {
     const polyBoundaryMesh& patches = mesh.boundaryMesh();
     const pointField& points = mesh.points();
@@ -174,7 +175,74 @@ void Foam::cloudDecomposition::binIndex(const point& p, label ijk[3]) const
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::cloudDecomposition::setNeighbourReach(const scalar reach)
+{
+    // A point x within `reach` outside a cell lies within reach + the cell's
+    // radius of its centre, and ghostRanks(x, r <= reach) names faces within
+    // r + their radius of x: so ghostRanks(centre, 2 reach + cell radius)
+    // names every processor it can name for such a point
+    neighbourReach_ = reach;
+    const pointField& points = mesh_.points();
+    const labelListList& cellPoints = mesh_.cellPoints();
+    const vectorField& centres = mesh_.cellCentres();
+    std::vector<int> ranks;
+    // (the size bounded below: GCC warns of a negative one otherwise)
+    boolList named(max(Pstream::nProcs(), 1), false);
+    forAll(centres, celli)
+    {
+        scalar radius = 0;
+        for (const label pointi : cellPoints[celli])
+        {
+            radius = max(radius, mag(points[pointi] - centres[celli]));
+        }
+        const point& c = centres[celli];
+        const double x[3] = {c.x(), c.y(), c.z()};
+        ranks.clear();
+        ghostRanksWithin(x, 2*reach + radius, ranks);
+        for (const int p : ranks)
+        {
+            named[p] = true;
+        }
+    }
+    // Symmetric: a processor that names this one is a neighbour too
+    List<boolList> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = named;
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    labelList neighbours;
+    forAll(all, p)
+    {
+        if (p != Pstream::myProcNo() && (named[p] || all[p][Pstream::myProcNo()]))
+        {
+            neighbours.append(p);
+        }
+    }
+    exchange_.setNeighbours(neighbours);
+}
+
+
 void Foam::cloudDecomposition::ghostRanks
+(
+    const double* x,
+    const double reach,
+    std::vector<int>& ranks
+) const
+{
+    if (neighbourReach_ > 0 && reach > neighbourReach_)
+    {
+        FatalErrorInFunction
+            << "A DEM ghost reach of " << reach << " m (particle radii, the"
+            << " skin and the stray between two locations) exceeds the "
+            << neighbourReach_ << " m the neighbour processors were found for"
+            << " at the start of the run (from the largest radius then and the"
+            << " injector's): a particle larger than twice the injection's"
+            << " largest?" << exit(FatalError);
+    }
+    ghostRanksWithin(x, reach, ranks);
+}
+
+
+void Foam::cloudDecomposition::ghostRanksWithin
 (
     const double* x,
     const double reach,

@@ -24,6 +24,13 @@ Description
         farthest point, so a point within the reach of a processor's cells
         is always within reach + that radius of the face's centre: never a
         missed ghost, a few more than needed) in a uniform bin grid;
+      - the neighbour processors (setNeighbourReach): every processor
+        that ghostRanks can name for a point within a reach of this
+        processor's cells (each cell bounded by the sphere around its centre
+        through its farthest point), made symmetric; the DEM's exchanges then
+        go between neighbours only (pstreamExchange), and ghostRanks stops
+        the run if asked for a larger reach than the neighbours were found
+        for;
       - injectionRank: the processor of the global inlet face under an
         injection candidate (the candidate lies on the face's normal, in
         its owner cell);
@@ -80,6 +87,10 @@ class cloudDecomposition
             scalar binSize_;
             std::unordered_map<long long, std::vector<label>> bins_;
 
+        //- The largest reach of ghostRanks the neighbours cover (0: not
+        //  set, all-to-all exchanges)
+        scalar neighbourReach_;
+
         // The injection patch's faces over all processors
 
             pointField inletCentre_;
@@ -93,6 +104,14 @@ class cloudDecomposition
         long long binKey(const label i, const label j, const label k) const;
 
         void binIndex(const point& p, label ijk[3]) const;
+
+        //- ghostRanks without the check of the reach
+        void ghostRanksWithin
+        (
+            const double* x,
+            const double reach,
+            std::vector<int>& ranks
+        ) const;
 
         //- globalFaces in the undecomposed mesh's order
         static pneuBend::coupling::FaceSet originalOrderFaces
@@ -122,6 +141,17 @@ public:
         pstreamExchange& exchange()
         {
             return exchange_;
+        }
+
+        //- Finds the neighbour processors for ghostRanks' reaches up to
+        //  reach (of points up to reach outside this processor's cells) and
+        //  makes the exchange use them only (collective)
+        void setNeighbourReach(const scalar reach);
+
+        //- The number of neighbour processors (0: not set)
+        label neighbourCount() const
+        {
+            return exchange_.neighbours().size();
         }
 
         //- Appends the other processors whose cells may come within reach

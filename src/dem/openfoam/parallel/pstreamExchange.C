@@ -20,6 +20,9 @@ Foam::pstreamExchange::pstreamExchange()
     sendOffsets_(Pstream::nProcs(), 0),
     receiveCounts_(Pstream::nProcs(), 0),
     receiveOffsets_(Pstream::nProcs(), 0),
+    neighbours_(),
+    isNeighbour_(Pstream::nProcs(), false),
+    useNeighbours_(false),
     exchanges_(0),
     reductions_(0),
     bytesSent_(0),
@@ -28,6 +31,51 @@ Foam::pstreamExchange::pstreamExchange()
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::pstreamExchange::setNeighbours(const labelList& neighbours)
+{
+    isNeighbour_ = false;
+    for (const label p : neighbours)
+    {
+        if (p < 0 || p >= Pstream::nProcs() || p == Pstream::myProcNo())
+        {
+            FatalErrorInFunction
+                << "Internal: neighbour " << p << " of processor "
+                << Pstream::myProcNo() << " of " << Pstream::nProcs()
+                << abort(FatalError);
+        }
+        isNeighbour_[p] = true;
+    }
+    // Symmetric: p lists q if and only if q lists p
+    List<boolList> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = isNeighbour_;
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    forAll(all, p)
+    {
+        forAll(all, q)
+        {
+            if (all[p][q] != all[q][p])
+            {
+                FatalErrorInFunction
+                    << "Internal: processor " << p << (all[p][q] ? " lists " : " does not list ")
+                    << q << " as a DEM neighbour, but " << q
+                    << (all[q][p] ? " lists " : " does not list ") << p
+                    << abort(FatalError);
+            }
+        }
+    }
+    neighbours_.clear();
+    forAll(isNeighbour_, p)
+    {
+        if (isNeighbour_[p])
+        {
+            neighbours_.append(p);
+        }
+    }
+    useNeighbours_ = true;
+}
+
 
 int Foam::pstreamExchange::rank() const
 {
@@ -74,6 +122,12 @@ void Foam::pstreamExchange::exchangeBytes
         FatalErrorInFunction
             << "Internal: " << send.size() << " send buffers for " << nProcs
             << " processes" << abort(FatalError);
+    }
+    if (useNeighbours_)
+    {
+        exchangeWithNeighbours(send, received);
+        seconds_ += runProfile::wallClock() - start;
+        return;
     }
     // The sizes first (all-to-all), then the bytes (all-to-all-v)
     std::size_t total = 0;
@@ -129,6 +183,93 @@ void Foam::pstreamExchange::exchangeBytes
     ++exchanges_;
     bytesSent_ += double(total);
     seconds_ += runProfile::wallClock() - start;
+}
+
+
+void Foam::pstreamExchange::exchangeWithNeighbours
+(
+    const std::vector<std::vector<char>>& send,
+    std::vector<std::vector<char>>& received
+)
+{
+    const label nProcs = Pstream::nProcs();
+    const int tag = UPstream::msgType() + 1912;
+    std::size_t total = 0;
+    for (label p = 0; p < nProcs; ++p)
+    {
+        if (!send[p].empty() && !isNeighbour_[p])
+        {
+            FatalErrorInFunction
+                << "Internal: a DEM message of " << send[p].size()
+                << " bytes from processor " << Pstream::myProcNo()
+                << " to processor " << p << ", which is not a neighbour"
+                << " (the ghost reach outgrew the neighbours' reach)"
+                << abort(FatalError);
+        }
+        if (send[p].size() > std::size_t(std::numeric_limits<int>::max()))
+        {
+            FatalErrorInFunction
+                << "A DEM exchange of " << send[p].size() << " bytes to"
+                << " processor " << p << " exceeds MPI's int count"
+                << exit(FatalError);
+        }
+        sendSizes_[p] = label(send[p].size());
+        receiveSizes_[p] = 0;
+        total += send[p].size();
+    }
+    // Each neighbour's size, then the non-empty messages (non-blocking,
+    // all completed here: nothing is left in flight for the gas's calls)
+    label requests = UPstream::nRequests();
+    for (const label p : neighbours_)
+    {
+        UIPstream::read
+        (
+            UPstream::commsTypes::nonBlocking, p,
+            reinterpret_cast<char*>(&receiveSizes_[p]), sizeof(label), tag
+        );
+    }
+    for (const label p : neighbours_)
+    {
+        UOPstream::write
+        (
+            UPstream::commsTypes::nonBlocking, p,
+            reinterpret_cast<const char*>(&sendSizes_[p]), sizeof(label), tag
+        );
+    }
+    UPstream::waitRequests(requests);
+
+    received.resize(nProcs);
+    for (label p = 0; p < nProcs; ++p)
+    {
+        received[p].clear();
+    }
+    requests = UPstream::nRequests();
+    for (const label p : neighbours_)
+    {
+        if (receiveSizes_[p] > 0)
+        {
+            received[p].resize(std::size_t(receiveSizes_[p]));
+            UIPstream::read
+            (
+                UPstream::commsTypes::nonBlocking, p,
+                received[p].data(), receiveSizes_[p], tag
+            );
+        }
+    }
+    for (const label p : neighbours_)
+    {
+        if (sendSizes_[p] > 0)
+        {
+            UOPstream::write
+            (
+                UPstream::commsTypes::nonBlocking, p,
+                send[p].data(), sendSizes_[p], tag
+            );
+        }
+    }
+    UPstream::waitRequests(requests);
+    ++exchanges_;
+    bytesSent_ += double(total);
 }
 
 

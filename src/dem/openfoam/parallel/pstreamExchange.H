@@ -8,8 +8,16 @@ Description
     The DEM core's view of the processes of a parallel run
     (pneuBend::coupling::ProcessExchange), over OpenFOAM's Pstream on the
     world communicator: or- and max-reductions, and the exchange of byte
-    buffers between every pair of processes (one all-to-all of the sizes,
-    then one all-to-all-v of the bytes).
+    buffers between processes.
+
+    Until setNeighbours() the bytes go between every pair of processes (one
+    all-to-all of the sizes, then one all-to-all-v of the bytes: a latency
+    that grows with the number of processes).  With the neighbours set (the
+    processes whose domains come within the DEM's reach, the same relation
+    on both sides: cloudDecomposition), they go point to point between
+    neighbours only (non-blocking: each neighbour's size, then the non-empty
+    messages), and a message to any other process is an error: the cost of
+    an exchange then depends on the number of neighbours, not of processes.
 
     Every call is collective.  The DEM core calls it from the thread that
     steps it (never beside another MPI call: a decomposed run is
@@ -49,12 +57,28 @@ class pstreamExchange
         List<int> sendCounts_, sendOffsets_, receiveCounts_, receiveOffsets_;
         std::vector<char> sendBuffer_, receiveBuffer_;
 
+        //- The neighbour processes (ascending; empty: all-to-all)
+        labelList neighbours_;
+        //- Whether each process is a neighbour
+        boolList isNeighbour_;
+        bool useNeighbours_;
+
         //- Calls and bytes sent since the start, and the wall time in the
         //  collective calls (waiting for the others included)
         label exchanges_;
         label reductions_;
         double bytesSent_;
         double seconds_;
+
+
+    // Private Member Functions
+
+        //- exchangeBytes between the neighbours only
+        void exchangeWithNeighbours
+        (
+            const std::vector<std::vector<char>>& send,
+            std::vector<std::vector<char>>& received
+        );
 
 
 public:
@@ -65,6 +89,15 @@ public:
 
 
     // Member Functions
+
+        //- Exchange with these processes only from now on (collective: the
+        //  relation must be symmetric, checked)
+        void setNeighbours(const labelList& neighbours);
+
+        const labelList& neighbours() const
+        {
+            return neighbours_;
+        }
 
         int rank() const override;
         int processCount() const override;

@@ -51,11 +51,11 @@
 // particle's contact forces are summed differs). Its step (DEMSystemDecomposition.cpp),
 // with the collective calls in capitals:
 //   1., 2. as above, over the owned particles
-//   3. departures (callback); the rebuild decision is global and travels with the ghost
-//      refresh in one EXCHANGEBYTES: to every other rank a flag (needsRebuild_ || a
-//      particle moved > skin/2 || a departure here || no valid ghost lists) and, without
-//      a flag here, the motion of the ghosts it holds of this process (position,
-//      velocity, angular velocity, kick velocity change); a flag anywhere means a rebuild
+//   3. departures (callback); the rebuild decision is global (ANYOF of needsRebuild_ || a
+//      particle moved > skin/2 || a departure here || no valid ghost lists); without a
+//      rebuild the ghosts are refreshed in one EXCHANGEBYTES: to each rank it sends ghosts
+//      to, the motion of the ghosts that rank holds of this process (position, velocity,
+//      angular velocity, kick velocity change); nothing to the others
 //   4a. rebuild: the ghosts dropped (the contact histories captured by id first), leavers
 //      removed (local), the departures migrated (EXCHANGEBYTES: full state, the wall slots,
 //      the histories of their pairs, the adapter's payload; the receiver appends them as

@@ -48,7 +48,10 @@ public:
     /// Maximum of `value` over the processes.
     virtual double maxOf(double value) = 0;
     /// send.size() == processCount(), send[rank()] empty; on return received[p] holds what
-    /// p sent here (received is resized to processCount(); received[rank()] empty).
+    /// p sent here (received is resized to processCount(); received[rank()] empty). The
+    /// core sends an empty message to every rank it has nothing for, and only the ranks of
+    /// ghostRanks and of the departures get anything: an implementation may carry the
+    /// messages between neighbour ranks only (the adapter's does: pstreamExchange).
     virtual void exchangeBytes(const std::vector<std::vector<char>>& send,
                                std::vector<std::vector<char>>& received) = 0;
 };
