@@ -130,19 +130,7 @@ void Foam::pstreamExchange::exchangeBytes
         return;
     }
     // The sizes first (all-to-all), then the bytes (all-to-all-v)
-    std::size_t total = 0;
-    for (label p = 0; p < nProcs; ++p)
-    {
-        if (send[p].size() > std::size_t(std::numeric_limits<int>::max()))
-        {
-            FatalErrorInFunction
-                << "A DEM exchange of " << send[p].size() << " bytes to"
-                << " processor " << p << " exceeds MPI's int count"
-                << exit(FatalError);
-        }
-        sendSizes_[p] = label(send[p].size());
-        total += send[p].size();
-    }
+    const std::size_t total = setSendSizes(send);
     UPstream::allToAll(sendSizes_, receiveSizes_);
 
     sendBuffer_.resize(std::max<std::size_t>(total, 1));
@@ -186,6 +174,28 @@ void Foam::pstreamExchange::exchangeBytes
 }
 
 
+std::size_t Foam::pstreamExchange::setSendSizes
+(
+    const std::vector<std::vector<char>>& send
+)
+{
+    std::size_t total = 0;
+    forAll(sendSizes_, p)
+    {
+        if (send[p].size() > std::size_t(std::numeric_limits<int>::max()))
+        {
+            FatalErrorInFunction
+                << "A DEM exchange of " << send[p].size() << " bytes to"
+                << " processor " << p << " exceeds MPI's int count"
+                << exit(FatalError);
+        }
+        sendSizes_[p] = label(send[p].size());
+        total += send[p].size();
+    }
+    return total;
+}
+
+
 void Foam::pstreamExchange::exchangeWithNeighbours
 (
     const std::vector<std::vector<char>>& send,
@@ -194,7 +204,6 @@ void Foam::pstreamExchange::exchangeWithNeighbours
 {
     const label nProcs = Pstream::nProcs();
     const int tag = UPstream::msgType() + 1912;
-    std::size_t total = 0;
     for (label p = 0; p < nProcs; ++p)
     {
         if (!send[p].empty() && !isNeighbour_[p])
@@ -206,17 +215,9 @@ void Foam::pstreamExchange::exchangeWithNeighbours
                 << " (the ghost reach outgrew the neighbours' reach)"
                 << abort(FatalError);
         }
-        if (send[p].size() > std::size_t(std::numeric_limits<int>::max()))
-        {
-            FatalErrorInFunction
-                << "A DEM exchange of " << send[p].size() << " bytes to"
-                << " processor " << p << " exceeds MPI's int count"
-                << exit(FatalError);
-        }
-        sendSizes_[p] = label(send[p].size());
         receiveSizes_[p] = 0;
-        total += send[p].size();
     }
+    const std::size_t total = setSendSizes(send);
     // Each neighbour's size, then the non-empty messages (non-blocking,
     // all completed here: nothing is left in flight for the gas's calls)
     label requests = UPstream::nRequests();

@@ -73,6 +73,10 @@ class pstreamExchange
 
     // Private Member Functions
 
+        //- sendSizes_ from the messages (checked against MPI's int count);
+        //  their total
+        std::size_t setSendSizes(const std::vector<std::vector<char>>& send);
+
         //- exchangeBytes between the neighbours only
         void exchangeWithNeighbours
         (
