@@ -3,8 +3,9 @@
 // DEMSystem per process, each owning the particles whose centre lies in its part of the
 // mesh), and the adapter's callbacks that say where a particle belongs.
 //
-// The core knows no MPI: the adapter implements DomainExchange (MPI_Allreduce,
-// MPI_Alltoallv, or threads in the unit tests) and the callbacks (its mesh decomposition).
+// The core knows no MPI: the adapter implements DomainExchange (MPI_Allreduce, messages
+// between neighbour processes, or threads in the unit tests) and the callbacks (its mesh
+// decomposition).
 // Every DomainExchange call is collective: all processes make it at the same point of the
 // same step; DEMSystem makes them in the same order on every process (DEMSystem.hpp, the
 // decomposed step).
