@@ -207,10 +207,7 @@ void WallMesh::candidateFacets(const Vec3& x, double reach, std::vector<std::uin
     const double reachSquared = reach * reach;
     for (std::uint32_t k = cellStart_[static_cast<std::size_t>(cell)]; k < cellStart_[static_cast<std::size_t>(cell) + 1];
          ++k) {
-        const WallFacet& facet = facets_[cellFacets_[k]];
-        FacetFeature feature;
-        const Vec3 closest = closestPointOnTriangle(x, facet.vertexA, facet.vertexB, facet.vertexC, feature);
-        if ((closest - x).squaredNorm() < reachSquared) {
+        if (squaredDistanceToFacet(cellFacets_[k], x) < reachSquared) {
             out.push_back(cellFacets_[k]);
         }
     }
@@ -268,9 +265,9 @@ int WallMesh::nearestFacetCached(const Vec3& x, NearestFacetCache& cache) const
     if (cache.facet >= 0) {
         constexpr double margin = 1e-9;  // [m], NearestFacetCache.hpp
         const double bound = cache.clearance - (x - cache.anchor).norm() - margin;
-        const double distanceSquared = squaredDistanceToFacet(static_cast<std::size_t>(cache.facet), x);
-        if (bound > 0.0 && distanceSquared < bound * bound && distanceSquared < reach_ * reach_) {
-            return cache.facet;
+        if (bound > 0.0) {
+            const double distanceSquared = squaredDistanceToFacet(static_cast<std::size_t>(cache.facet), x);
+            if (distanceSquared < bound * bound && distanceSquared < reach_ * reach_) return cache.facet;
         }
     }
     double nearestSquared = 0.0, runnerUpSquared = 0.0;

@@ -352,6 +352,10 @@ private:
         //  (after the time step and the particles are known)
         void setDecompositionNeighbours();
 
+        //- Decomposed run: how far a centre may stray past its processor's
+        //  cells between two locations at the current DEM step [m]
+        scalar ghostStray() const;
+
         //- Decomposed run: the particles that left this processor in the
         //  DEM sub-step's drift (located at the refresh sub-steps)
         void findDepartures

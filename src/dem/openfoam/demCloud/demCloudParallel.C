@@ -94,7 +94,7 @@ void Foam::demCloud::decompose(const label inletPatch)
     // (ghostStray_ is set again when the time step is final:
     // setDecompositionNeighbours)
     const cloudDecomposition& decomposition = *decomposition_;
-    ghostStray_ = (interpolationInterval_ - 1)*timeStep_*2*maxImpactSpeed_;
+    ghostStray_ = ghostStray();
     data.ghostRanks =
         [&decomposition, this]
         (const double* x, double reach, std::vector<int>& ranks)
@@ -124,13 +124,19 @@ void Foam::demCloud::decompose(const label inletPatch)
 }
 
 
+Foam::scalar Foam::demCloud::ghostStray() const
+{
+    return (interpolationInterval_ - 1)*timeStep_*2*maxImpactSpeed_;
+}
+
+
 void Foam::demCloud::setDecompositionNeighbours()
 {
     // The ghost reach of a particle i is r_i + r_max + skin (+ the stray):
     // the neighbours are found for twice the largest, from the injector's
     // largest radius and the particles' (manual or restarted); a larger one
     // later stops the run (cloudDecomposition::ghostRanks)
-    ghostStray_ = (interpolationInterval_ - 1)*timeStep_*2*maxImpactSpeed_;
+    ghostStray_ = ghostStray();
     scalar maxRadius = core_->maxInjectableRadius();
     for (std::size_t i = 0; i < core_->size(); ++i)
     {

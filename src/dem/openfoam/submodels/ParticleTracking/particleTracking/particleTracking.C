@@ -94,7 +94,7 @@ Foam::label Foam::particleTracking::walk(const point& x, label celli)
         for (label k = cellPlaneStart_[celli]; k < end; ++k)
         {
             const facePlane& f = planes_[k];
-            const scalar d = ((x - f.centre) & f.area)/f.magArea;
+            const scalar d = f.distance(x);
             const scalar outside = (f.faceOrOwned ? d : -d);
             if (outside > worst)
             {
@@ -147,7 +147,7 @@ void Foam::particleTracking::checkBoundary
             continue;
         }
         // (boundary faces' area vectors point out of the mesh)
-        const scalar behind = ((x - f.centre) & f.area)/f.magArea;
+        const scalar behind = f.distance(x);
         if (kind == 3)
         {
             if (behind > worstProcessor)

@@ -130,6 +130,13 @@ private:
             //- Boundary faces: the mesh face; interior faces: whether the
             //  cell owns the face (1) or not (0)
             label faceOrOwned;
+
+            //- Signed distance of x from the face's plane, along the area
+            //  vector
+            scalar distance(const point& x) const
+            {
+                return ((x - centre) & area)/magArea;
+            }
         };
 
         //- The faces of cell i, contiguous and in cells()[i]'s order, the
