@@ -1,0 +1,104 @@
+# label: sweep
+# timeout: 900
+#------------------------------------------------------------------------------
+# The bend study's tooling (tutorials/pneumaticBend/study): Allrun -short
+# -coarse makes every run of studyRuns (a check of the tooling, not a
+# result) and the report, which goes to runs/study/report/ (the study's own
+# README.md stays as tracked).  Checks: the report has its eight sections
+# and figures and one runs.csv row per run; every sweep member is mapped to
+# a run by the settings the run has in its own dictionaries (a run removed
+# stops the report naming the member); and the noise arithmetic against
+# planted pressure drops: three seeds at 100, 102, 104 Pa give "102.00 ±
+# 2.00", and a gas-velocity sweep whose ends differ by 5 Pa (1.77 sigma of a
+# difference, 2 sqrt(2) sigma = 5.66 Pa) is within the noise, by 6 Pa
+# (2.12 sigma) beyond it.
+#------------------------------------------------------------------------------
+. "$PNEUBEND_DIR/tests/cases/coupled_functions"
+mkdir pneumaticBend
+cp "$PNEUBEND_TUTORIALS/pneumaticBend/caseFunctions" pneumaticBend/
+for t in baseCaseA verificationCaseB sweeps study; do
+    copyTutorial $t pneumaticBend/$t
+done
+cd pneumaticBend/study
+tracked=$(md5sum README.md 2> /dev/null || true)
+
+export PNEUBEND_PROGRESS_INTERVAL=1
+./Allrun -short -coarse -j 2 > log.study 2>&1 || { tail -n 40 log.study; exit 1; }
+echo "study ran: $(grep -c '^  [^ ]* done' log.study) runs done"
+[ "$(md5sum README.md 2> /dev/null || true)" = "$tracked" ] \
+    || { echo "FAIL a tooling check overwrote the study's README.md"; exit 1; }
+echo "ok   the study's own README.md untouched"
+
+report=runs/study/report
+"$PNEUBEND_PYTHON" - "$report" <<'PYEOF' || exit 1
+import csv, os, re, sys
+report = sys.argv[1]
+text = open(os.path.join(report, 'README.md')).read()
+ok = True
+sections = re.findall(r'^## (\d)\. ', text, re.M)
+good = sections == [str(i) for i in range(1, 9)]
+print('sections %s: %s' % (' '.join(sections), 'ok' if good else 'FAIL'))
+ok &= good
+figures = re.findall(r'\]\((results/[^)]+\.png)\)', text)
+missing = [f for f in figures if not os.path.exists(os.path.join(report, f))]
+good = len(figures) >= 11 and not missing
+print('%d figures linked, missing %s: %s' % (len(figures), missing, 'ok' if good else 'FAIL'))
+ok &= good
+rows = list(csv.DictReader(open(os.path.join(report, 'results', 'runs.csv'))))
+members = open('runs/study/members').read().split()
+good = [r['run'] for r in rows] == members and len(members) == 14
+print('runs.csv: %d rows for %d runs: %s' % (len(rows), len(members), 'ok' if good else 'FAIL'))
+ok &= good
+# the settings read from each run's own dictionaries
+byName = {r['run']: r for r in rows}
+for run, key, value in (('U16', 'Uinlet', 16.0), ('Gs46.3', 'Gs', 46.3), ('RbyD3', 'RbyD', 3.0),
+                        ('caseB', 'RbyD', 0.0), ('baseCaseA_seed2', 'seed', 24680.0)):
+    good = float(byName[run][key]) == value
+    print('%-16s %s = %s (expected %g): %s' % (run, key, byName[run][key], value, 'ok' if good else 'FAIL'))
+    ok &= good
+good = byName['RbyD3_noPP']['particleParticle'] == 'off' and byName['RbyD3']['particleParticle'] == 'on'
+print('particle-particle contacts off in RbyD3_noPP only: %s' % ('ok' if good else 'FAIL'))
+ok &= good
+sys.exit(0 if ok else 1)
+PYEOF
+
+# A sweep member without its run stops the report, naming it
+cp runs/study/members members.all
+grep -v '^U13.5$' members.all > runs/study/members
+if "$PNEUBEND_PYTHON" report runs/study > log.reportMissing 2>&1; then
+    echo "FAIL the report ran without the run of gasVelocity U13.5"; exit 1
+fi
+grep -q "gasVelocity U13.5" log.reportMissing \
+    || { echo "FAIL the report's error does not name the member:"; cat log.reportMissing; exit 1; }
+echo "ok   missing run refused: $(tail -n 1 log.reportMissing)"
+cp members.all runs/study/members
+
+# Planted pressure drops: constant dp over the window in the seeds and the
+# gas-velocity sweep's ends
+plantDp()
+{
+    local run=$1 dp=$2 f
+    f=$(ls runs/study/$run/postProcessing/pressureDrop/*/pressureDrop.dat | head -n 1)
+    awk -v dp="$dp" '/^#/ { print; next } { $4 = dp; $5 = dp - 12.6; print }' "$f" > "$f.planted" \
+        && mv "$f.planted" "$f"
+}
+plantDp baseCaseA 100
+plantDp baseCaseA_seed2 102
+plantDp baseCaseA_seed3 104
+checkTrend()
+{
+    local last=$1 expected=$2 line
+    plantDp U10.6 100
+    plantDp U16 "$last"
+    "$PNEUBEND_PYTHON" report runs/study > log.reportPlanted 2>&1 || { cat log.reportPlanted; exit 1; }
+    grep -q "Seed noise at 11.9 m/s: dp 102.00 ± 2.00 Pa" $report/README.md \
+        || { echo "FAIL seed noise of dp (expected 102.00 ± 2.00):"; grep "Seed noise at" $report/README.md; exit 1; }
+    line=$(grep "^- The pressure drop: .* from U " $report/README.md)
+    case "$line" in
+        *"$expected"*) echo "ok   U16 at $last Pa: $line" ;;
+        *) echo "FAIL U16 at $last Pa, expected '$expected': $line"; exit 1 ;;
+    esac
+}
+checkTrend 105 "within the noise (1.8 sigma"
+checkTrend 106 "beyond the noise (2.1 sigma"
+echo PASS
