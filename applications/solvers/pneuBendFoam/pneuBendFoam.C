@@ -131,7 +131,10 @@ int main(int argc, char *argv[])
     gasStep.setInitial(CoNum);
     // A gas that oscillates from step to step without diverging stops the
     // run (pressureDropSwing.H)
-    pressureDropSwing pressureDropGuard(pimple.dict(), rhoGas.value(), phi);
+    pressureDropSwing pressureDropGuard
+    (
+        pimple.dict(), rhoGas.value(), phi, voidFraction
+    );
 
     turbulence->validate();
 

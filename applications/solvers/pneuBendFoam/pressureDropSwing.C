@@ -70,14 +70,16 @@ Foam::pressureDropSwing::pressureDropSwing
 (
     const dictionary& pimpleDict,
     const scalar rho,
-    const surfaceScalarField& phi
+    const surfaceScalarField& phi,
+    const bool voidFraction
 )
 :
     dictName_(pimpleDict.name()),
     maxSwing_(pimpleDict.lookupOrDefault<scalar>("maxPressureDropSwing", 0.1)),
     window_(pimpleDict.lookupOrDefault<label>("pressureDropSwingWindow", 20)),
     rho_(rho),
-    settledTime_(phi.time().value())
+    settledTime_(phi.time().value()),
+    voidFraction_(voidFraction)
 {
     if (!(maxSwing_ > 0))
     {
@@ -187,7 +189,23 @@ void Foam::pressureDropSwing::check
             << " step-to-step swing of " << s << " Pa = " << s/scale
             << " of the mean pressure drop (limit "
             << maxSwing_ << ", 'maxPressureDropSwing' in " << dictName_
-            << "; a developed flow changes over many steps)." << nl
+            << "; a developed flow changes over many steps)." << nl;
+        if (voidFraction_)
+        {
+            FatalError
+                << "    coupling voidFraction: the gas fraction's rate"
+                << " ddt(alphac) in the continuity equation turns particle"
+                << " volume that appears or vanishes within a gas step"
+                << " (injection, outlet removal, a particle's centre changing"
+                << " cells of about one particle volume) into a volume source"
+                << " the incompressible gas column answers with kPa, the more"
+                << " the smaller the step (the maximum Courant number is "
+                << CoNum << " at deltaT " << dt << " s).  Use coupling"
+                << " voidFree (dilute flow), or cells of many particle volumes"
+                << " (benchmarks/speedAccuracy/results/voidFractionSwing.md)."
+                << exit(FatalError);
+        }
+        FatalError
             << "    The maximum Courant number is " << CoNum << " at deltaT "
             << dt << " s.  Safe gas step: deltaT <= " << safeDeltaT
             << " s (";

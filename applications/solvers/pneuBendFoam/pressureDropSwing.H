@@ -46,6 +46,14 @@ Description
     each step; and a warning is lost in a log of thousands of steps (the
     Courant warning of the first step was that run's only sign).
 
+    With coupling voidFraction the message names the gas fraction's rate
+    instead (the cause measured in
+    benchmarks/speedAccuracy/results/voidFractionSwing.md): ddt(alphac) in
+    the continuity equation turns particle volume that appears or vanishes
+    within one gas step (injection, outlet removal, a centre changing
+    cells) into a volume source that the incompressible gas column answers
+    with kPa, more at a smaller step; so no safe step is advised.
+
     Not checked: the run's first flow-through time (the pipe's volume over
     the inflow rate) from its start, also after a restart, where the flow
     from rest or the change of step settles (the gas from rest: dp 31 kPa
@@ -115,6 +123,9 @@ class pressureDropSwing
         //- The inflow's dynamic pressure of the window's steps [Pa]
         std::deque<scalar> dynamicPressure_;
 
+        //- The gas carries the gas volume fraction (coupling voidFraction)
+        bool voidFraction_;
+
 
 public:
 
@@ -125,13 +136,15 @@ public:
 
     // Constructors
 
-        //- Construct from the PIMPLE dictionary, the gas density and the
-        //  flux at the start (the flow-through time)
+        //- Construct from the PIMPLE dictionary, the gas density, the
+        //  flux at the start (the flow-through time) and whether the gas
+        //  carries its volume fraction (the message's advice)
         pressureDropSwing
         (
             const dictionary& pimpleDict,
             const scalar rho,
-            const surfaceScalarField& phi
+            const surfaceScalarField& phi,
+            const bool voidFraction = false
         );
 
 

@@ -14,6 +14,17 @@ Description
     every DEM step and at start-up; the drag of a DEM step sees alphac of
     its start.  The default drag law is diFelice.
 
+    Limitation (open): the fraction changes in steps, not continuously:
+    particle volume appears at injection and vanishes at outlet removal
+    within one gas step, and the centre's cell jumps by up to the cap when
+    a particle of about one cell volume changes cells.  The continuity
+    equation's ddt(alphac) turns each step into a volume source, and in
+    base case A's bend the pressure drop swings by kPa from step to step
+    (benchmarks/speedAccuracy/results/voidFractionSwing.md); the
+    pressure-drop swing guard stops such a run with that cause.  Valid
+    where the cells hold many particle volumes and the injection is far
+    from the region of interest.
+
 Usage
     In constant/cloudProperties:
     \verbatim
