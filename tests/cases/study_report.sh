@@ -7,7 +7,8 @@
 # README.md stays as tracked).  Checks: the report has its eight sections
 # and figures and one runs.csv row per run; every sweep member is mapped to
 # a run by the settings the run has in its own dictionaries (a run removed
-# stops the report naming the member); and the noise arithmetic against
+# stops the report naming the member; a run a guard stopped is listed with
+# the guard's message); and the noise arithmetic against
 # planted pressure drops: three seeds at 100, 102, 104 Pa give "102.00 ±
 # 2.00", and a gas-velocity sweep whose ends differ by 5 Pa (1.77 sigma of a
 # difference, 2 sqrt(2) sigma = 5.66 Pa) is within the noise, by 6 Pa
@@ -72,6 +73,16 @@ grep -q "gasVelocity U13.5" log.reportMissing \
     || { echo "FAIL the report's error does not name the member:"; cat log.reportMissing; exit 1; }
 echo "ok   missing run refused: $(tail -n 1 log.reportMissing)"
 cp members.all runs/study/members
+
+# A run its guard stopped is reported as such, and the report still ends
+mv runs/study/RbyD3/log.Allrun runs/study/RbyD3/log.Allrun.done
+printf '\n--> FOAM FATAL ERROR: \nThe gas oscillates from step to step at t = 0.01 s: planted\n' \
+    >> runs/study/RbyD3/log.pneuBendFoam
+"$PNEUBEND_PYTHON" report runs/study > log.reportStopped 2>&1 || { cat log.reportStopped; exit 1; }
+grep -q "^- RbyD3: stopped: The gas oscillates from step to step at t = 0.01 s: planted" $report/README.md \
+    || { echo "FAIL the stopped run is not reported:"; grep -A4 "Runs without" $report/README.md; exit 1; }
+echo "ok   a stopped run reported: $(grep '^- RbyD3: stopped' $report/README.md)"
+mv runs/study/RbyD3/log.Allrun.done runs/study/RbyD3/log.Allrun
 
 # Planted pressure drops: constant dp over the window in the seeds and the
 # gas-velocity sweep's ends
