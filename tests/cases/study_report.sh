@@ -60,6 +60,13 @@ for run, key, value in (('U16', 'Uinlet', 16.0), ('Gs46.3', 'Gs', 46.3), ('RbyD3
 good = byName['RbyD3_noPP']['particleParticle'] == 'off' and byName['RbyD3']['particleParticle'] == 'on'
 print('particle-particle contacts off in RbyD3_noPP only: %s' % ('ok' if good else 'FAIL'))
 ok &= good
+# the gas sampled along the riser axis (postProcess sets) at the window's written time
+path = 'runs/study/baseCaseA/postProcessing/studyGasLines/0.02/riserAxis_U.xy'
+rows = [l.split() for l in open(path)] if os.path.exists(path) else []
+good = len(rows) == 200 and all(len(r) == 4 for r in rows) and max(float(r[1]) for r in rows) > 1
+print('gas along the riser axis: %d points, largest Ux %s: %s'
+      % (len(rows), max(float(r[1]) for r in rows) if rows else 'none', 'ok' if good else 'FAIL'))
+ok &= good
 sys.exit(0 if ok else 1)
 PYEOF
 
