@@ -7,7 +7,9 @@
 # per member with finite pressure drops, its figures exist, the R/D members'
 # meshes and outlet heights follow the geometry (hydrostatic head
 # rho g (R + Lv) within 1 %), and the collision-free members have
-# particle-particle contacts switched off; the overlays of the run analysis
+# particle-particle contacts switched off; the settings wallSurface,
+# stlKinkAngle and density reach the run and a wall that is none of the
+# allowed ones is refused; the overlays of the run analysis
 # (pneuBendPlot) are made for every sweep; while members run, the sweep
 # prints their progress.
 #------------------------------------------------------------------------------
@@ -68,3 +70,34 @@ for member, RbyD in (('RbyD1', 1.0), ('RbyD1.5', 1.5), ('RbyD3', 3.0)):
 print('PASS' if ok else 'FAIL')
 sys.exit(0 if ok else 1)
 PYEOF
+[ $? -eq 0 ] || exit 1
+
+# The settings of the wall and mesh comparison: the DEM's wall from the STL
+# pneuBendMesh -stl writes (at a given kink angle) and a denser CFD mesh
+# (after -coarse's density 0.5, the member's own density wins); a wall that
+# is none of the three is refused naming the allowed ones
+cat > resolutionRuns <<'DEFS'
+resolution  stl1    wallSurface=triSurface stlKinkAngle=1
+resolution  dense   density=0.75
+DEFS
+./Allrun resolution -definitions resolutionRuns -short -coarse -j 2 > log.resolution 2>&1 \
+    || { cat log.resolution; exit 1; }
+stlLog=runs/resolution/stl1/log.pneuBendFoam
+grep -q '^DEM wall: .*pipeWall.stl' "$stlLog" \
+    || { echo "FAIL the STL member's DEM wall is not pipeWall.stl:"; grep '^DEM wall' "$stlLog"; exit 1; }
+grep -q 'kinks <= 1 deg' runs/resolution/stl1/log.pneuBendMesh \
+    || { echo "FAIL the STL was not written at stlKinkAngle 1"; cat runs/resolution/stl1/log.pneuBendMesh; exit 1; }
+echo "ok   wallSurface=triSurface: $(grep -h '^DEM wall' "$stlLog" | cut -c1-100)"
+cellsStl=$(cd runs/resolution/stl1 && checkMesh -noFunctionObjects 2>/dev/null | awk '/^ *cells:/ {print $2; exit}')
+cellsDense=$(cd runs/resolution/dense && checkMesh -noFunctionObjects 2>/dev/null | awk '/^ *cells:/ {print $2; exit}')
+[ -n "$cellsStl" ] && [ -n "$cellsDense" ] && [ "$cellsDense" -gt "$((2 * cellsStl))" ] \
+    || { echo "FAIL density=0.75 gave $cellsDense cells against $cellsStl at -coarse's 0.5"; exit 1; }
+echo "ok   density=0.75: $cellsDense cells against $cellsStl at density 0.5"
+printf 'resolution  bad  wallSurface=stlFile\n' > badRuns
+if ./Allrun resolution -definitions badRuns -short -coarse > log.bad 2>&1; then
+    echo "FAIL wallSurface=stlFile was accepted"; exit 1
+fi
+grep -q "wallSurface 'stlFile' is not allowed (allowed: meshFaces, bendGeometry, triSurface)" log.bad \
+    || { echo "FAIL the refusal does not name the allowed walls:"; cat log.bad; exit 1; }
+echo "ok   wallSurface=stlFile refused: $(grep -h 'not allowed' log.bad)"
+echo PASS
