@@ -145,6 +145,7 @@ PIMPLE { momentumPredictor yes; nOuterCorrectors 1; nCorrectors 2; nNonOrthogona
     subStep = dt / int(p['subSteps'])
     write(case + '/constant/cloudProperties', HEADER % 'cloudProperties' + f'''
 cloudName demCloud; coupling {p['coupling']}; dragSource {p['drag']}; interpolation cell;
+voidFractionCoeffs {{ distribution centre; }}  // a fixed lattice bed: exact per cell
 particleMotion {p['motion']}; manualInjection "constant/bed.particles";
 explicitCouplingLimit {p['limit']};
 timeStep {subStep!r}; injectionStartTime 0; checkInterval {int(p['checkInterval'])};

@@ -6,7 +6,8 @@
 # A straight square duct 84 x 24 x 24 mm (14 x 4 x 4 cells of 6 mm, slip
 # walls, laminar gas: air rho 1.2 kg/m^3, mu 1.8e-5 Pa s) holds a bed of
 # 4320 spheres of d = 2 mm on a simple cubic lattice of spacing 2 mm
-# (27 per cell, particle volume fraction pi/6 exactly: eps = 0.476) in the
+# (27 per cell, particle volume fraction pi/6 exactly: eps = 0.476, the
+# voidFraction distribution centre: each volume in its centre's cell) in the
 # cells 2..11 along x, read by manualInjection and held fixed
 # (particleMotion frozen).  The gas enters at the superficial velocity U.
 # The pressure gradient is the slope of the cross-section mean of p_rgh
@@ -91,6 +92,7 @@ EOF
     cat > constant/cloudProperties <<EOF
 $header cloudProperties; }
 cloudName demCloud; coupling voidFraction; dragSource $drag; interpolation cell;
+voidFractionCoeffs { distribution centre; }  // a fixed lattice bed: exact per cell
 particleMotion frozen; manualInjection "constant/bed.particles";
 timeStep $(python3 -c "print($dt/1000)"); injectionStartTime 0; checkInterval 1000;
 contactModel { normalTangential hertzMindlin; rolling none; }

@@ -30,6 +30,10 @@ if (voidFraction)
     demCloudPtr->setVoidFraction(alphac);
     alphacf = fvc::interpolate(alphac);
     alphaPhi = alphacf*phi;
+    mixtureInletFlux.apply
+    (
+        demCloudPtr->injectedVolume(), runTime.deltaTValue(), alphacf
+    );
 }
 particleBodyForce = -particleMomentumSource/rhoGas;
 if (demCloudPtr.valid())

@@ -158,6 +158,8 @@ if (voidFraction)
 }
 alphac.oldTime();
 surfaceScalarField alphacf("alphacf", fvc::interpolate(alphac));
+// coupling voidFraction: the inlet fixes the mixture's volume flux
+mixtureInlet mixtureInletFlux(U, voidFraction ? demCloudPtr->inletPatch() : -1);
 // The gas volume flux alphacf*phi; a void-free gas's is phi itself
 autoPtr<surfaceScalarField> alphaPhiPtr;
 if (voidFraction)

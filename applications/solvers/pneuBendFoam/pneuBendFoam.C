@@ -23,7 +23,8 @@ Description
         ddt(U) + div(phi, U) - div(nuEff dev2(grad(U))) = -grad(p) + g - S/rho;
     coupling voidFraction (constant/cloudProperties) sets alphac = 1 - alpha_p
     from the particles each gas step (the pressure gradient weighted by
-    alphac, see UEqn.H).  Here p is the kinematic pressure (static pressure
+    alphac, see UEqn.H), and the inlet then fixes the mixture's volume flux
+    (the gas inflow less the particles' volume entering, mixtureInlet.H).  Here p is the kinematic pressure (static pressure
     / rho, hydrostatic head included), g gravity from constant/g and S the
     particles' momentum source per unit volume [N/m^3] (the drag impulse of
     the particles in a cell over the gas step, divided by the step and the
@@ -80,6 +81,7 @@ Usage
 #include "caseChecks.H"
 #include "gasTimeStep.H"
 #include "pressureDropSwing.H"
+#include "mixtureInlet.H"
 
 #include <chrono>
 #include <malloc.h>
@@ -241,6 +243,8 @@ int main(int argc, char *argv[])
         // being written until the gas and the cloud have written every
         // file (completeTimeWrite.H)
         const auto outputStart = std::chrono::steady_clock::now();
+        // (the written inlet holds the set velocity)
+        mixtureInletFlux.restore();
         const bool writeTime = runTime.writeTime();
         if (writeTime)
         {

@@ -194,15 +194,19 @@ void Foam::pressureDropSwing::check
         {
             FatalError
                 << "    coupling voidFraction: the gas fraction's rate"
-                << " ddt(alphac) in the continuity equation turns particle"
-                << " volume that appears or vanishes within a gas step"
-                << " (injection, outlet removal, a particle's centre changing"
-                << " cells of about one particle volume) into a volume source"
-                << " the incompressible gas column answers with kPa, the more"
-                << " the smaller the step (the maximum Courant number is "
-                << CoNum << " at deltaT " << dt << " s).  Use coupling"
-                << " voidFree (dilute flow), or cells of many particle volumes"
-                << " (benchmarks/speedAccuracy/results/voidFractionSwing.md)."
+                << " ddt(alphac) in the continuity equation is a volume source"
+                << " the incompressible gas answers at once; the particles'"
+                << " volume is spread over a kernel (the log's 'particle volume"
+                << " spread over a kernel of radius') so that it changes"
+                << " smoothly as they move, and a kernel spanning few cells"
+                << " leaves it jumping (base case A at half its mesh density:"
+                << " a mean swing of 11.6 Pa at 1.1 times the cells' reach,"
+                << " 0.10 Pa at twice).  Raise 'kernelRadius' in the cloud's"
+                << " voidFractionCoeffs, or use coupling voidFree (dilute"
+                << " flow); a smaller gas step makes the source larger (the"
+                << " maximum Courant number is " << CoNum << " at deltaT "
+                << dt << " s; benchmarks/speedAccuracy/results/"
+                << "voidFractionSwing.md)."
                 << exit(FatalError);
         }
         FatalError

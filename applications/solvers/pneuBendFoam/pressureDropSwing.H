@@ -49,10 +49,10 @@ Description
     With coupling voidFraction the message names the gas fraction's rate
     instead (the cause measured in
     benchmarks/speedAccuracy/results/voidFractionSwing.md): ddt(alphac) in
-    the continuity equation turns particle volume that appears or vanishes
-    within one gas step (injection, outlet removal, a centre changing
-    cells) into a volume source that the incompressible gas column answers
-    with kPa, more at a smaller step; so no safe step is advised.
+    the continuity equation is a volume source that the incompressible gas
+    answers at once, more at a smaller step; the fraction's kernel
+    (couplingModels::voidFraction) keeps it smooth unless it spans few
+    cells, so the message advises a wider kernel, not a safe step.
 
     Not checked: the run's first flow-through time (the pipe's volume over
     the inflow rate) from its start, also after a restart, where the flow

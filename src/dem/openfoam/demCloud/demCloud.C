@@ -73,6 +73,7 @@ Foam::demCloud::demCloud
     stepSubSteps_(0),
     stepExited_(0),
     stepInlet_(0),
+    inletPatch_(-1),
     stepFreeFlight_(0),
     tracking_(U.mesh()),
     io_(U.mesh(), cloudName_, dict_),
@@ -121,7 +122,8 @@ Foam::word Foam::demCloud::readCloudName(const dictionary& dict)
             "modelSelectionCoeffs", "skin", "contactModel", "particle",
             "wall", "voidFreeSolidsFractionLimit", "explicitCouplingLimit",
             "particleParticle", "particleWall", "injection", "outlets",
-            "wallPatches", "wallSurface", "triSurfaceCoeffs", "debugCell", "debugSource",
+            "wallPatches", "wallSurface", "triSurfaceCoeffs", "voidFractionCoeffs",
+            "debugCell", "debugSource",
             "analysis", "particleMotion", "manualInjection", "concurrentDEM",
             "restartParticles"
         })
@@ -266,6 +268,7 @@ void Foam::demCloud::construct(const vector& g)
 
     core_->setForceCallback([this](double) { this->computeDrag(); });
     tracking_.setBoundaries(wallPatches, inletPatch);
+    inletPatch_ = inletPatch;
 
     // Manual injection (a fresh start only: a restart has them in demState)
     coreSetup::addManualInjection
@@ -745,6 +748,12 @@ void Foam::demCloud::setVoidFraction(volScalarField& alphac) const
 {
     alphac.primitiveFieldRef() = coupling_->alphac();
     alphac.correctBoundaryConditions();
+}
+
+
+Foam::scalar Foam::demCloud::injectedVolume() const
+{
+    return coupling_->injectedVolume();
 }
 
 

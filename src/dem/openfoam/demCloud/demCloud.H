@@ -146,6 +146,7 @@ Usage
         modelSelection     | manual, auto                              | no  | manual
         modelSelectionCoeffs | the thresholds of auto                  | no  |
         skin, multiRate, multiRateCoeffs, contactModel, particle, wall, particleParticle, particleWall, injection, outlets, wallPatches, wallSurface, triSurfaceCoeffs, manualInjection | see coreSetup.H | |
+        voidFractionCoeffs | coupling voidFraction's kernel (couplingModels::voidFraction) | no |
         analysis           | run analysis                              | no  |
         restartParticles   | state, none: see cloudIO.H                | no  | state
         debugCell, debugSource | debug switch 2 only                   | no  |
@@ -269,6 +270,9 @@ private:
             label stepSubSteps_;
             label stepExited_;
             label stepInlet_;
+
+        //- The injection patch (-1: none)
+        label inletPatch_;
             label stepFreeFlight_;
 
             //- A failure of the DEM step, raised by finishStep()
@@ -480,6 +484,16 @@ public:
         //- Sets the gas volume fraction (1 - alpha_p with coupling
         //  voidFraction, else 1)
         void setVoidFraction(volScalarField& alphac) const;
+
+        //- Volume of the particles injected in the last DEM step [m^3]
+        //  (all processors; coupling voidFraction, else 0)
+        scalar injectedVolume() const;
+
+        //- The injection patch (-1: none)
+        label inletPatch() const
+        {
+            return inletPatch_;
+        }
 
         //- Sets K = sum(f/|u - v|)/V_cell [kg/m^3/s] of the particles of each
         //  cell at the end of the last finished DEM step (zero for

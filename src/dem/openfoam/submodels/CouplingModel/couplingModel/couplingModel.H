@@ -162,6 +162,14 @@ public:
         )
         {}
 
+        //- Volume of the particles injected since the previous
+        //  updateVoidFraction [m^3] (all processors; 0 but with a gas
+        //  volume fraction)
+        virtual scalar injectedVolume() const
+        {
+            return 0;
+        }
+
         //- At the state checks: the peak local solids fraction (dictName:
         //  the cloud dictionary's, for the messages)
         virtual void checkRegime

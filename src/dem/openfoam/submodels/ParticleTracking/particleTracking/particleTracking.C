@@ -346,17 +346,14 @@ void Foam::particleTracking::arrive
 }
 
 
-Foam::scalarField Foam::particleTracking::particleVolumeFraction
+void Foam::particleTracking::locateAll
 (
     const pneuBend::coupling::DEMCore& core
 )
 {
-    // Particle volume into the cell of its centre (the cell the drag uses)
-    scalarField alphap(mesh_.nCells(), Zero);
     const std::size_t n = core.size();
     const std::uint64_t* ids = core.ids();
     const double* x = core.positions();
-    const double* r = core.radii();
     for (std::size_t i = 0; i < n; ++i)
     {
         const std::size_t id = std::size_t(ids[i]);
@@ -365,9 +362,25 @@ Foam::scalarField Foam::particleTracking::particleVolumeFraction
             cellOfId_.resize(max(id + 1, 2*cellOfId_.size()), -1);
         }
         const point position(x[3*i], x[3*i + 1], x[3*i + 2]);
-        const label celli = locate(position, cellOfId_[id]);
-        cellOfId_[id] = celli;
-        alphap[celli] +=
+        cellOfId_[id] = locate(position, cellOfId_[id]);
+    }
+}
+
+
+Foam::scalarField Foam::particleTracking::particleVolumeFraction
+(
+    const pneuBend::coupling::DEMCore& core
+)
+{
+    // Particle volume into the cell of its centre (the cell the drag uses)
+    locateAll(core);
+    scalarField alphap(mesh_.nCells(), Zero);
+    const std::size_t n = core.size();
+    const std::uint64_t* ids = core.ids();
+    const double* r = core.radii();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        alphap[cellOfId_[std::size_t(ids[i])]] +=
             4.0/3.0*constant::mathematical::pi*r[i]*r[i]*r[i];
     }
     alphap /= mesh_.V();

@@ -280,6 +280,10 @@ public:
             return refreshed_;
         }
 
+        //- Locates every particle of the core (cellOfId() then holds the
+        //  cell of each)
+        void locateAll(const pneuBend::coupling::DEMCore& core);
+
         //- Particle volume per cell volume, each particle's volume in the
         //  cell of its centre (the particles located first)
         scalarField particleVolumeFraction
