@@ -8,7 +8,7 @@
 # meshes and outlet heights follow the geometry (hydrostatic head
 # rho g (R + Lv) within 1 %), and the collision-free members have
 # particle-particle contacts switched off; the settings wallSurface,
-# stlKinkAngle and density reach the run and a wall that is none of the
+# stlKinkAngle, density and coupling reach the run and a wall that is none of the
 # allowed ones is refused; the overlays of the run analysis
 # (pneuBendPlot) are made for every sweep; while members run, the sweep
 # prints their progress.
@@ -79,6 +79,7 @@ PYEOF
 cat > resolutionRuns <<'DEFS'
 resolution  stl1    wallSurface=triSurface stlKinkAngle=1
 resolution  dense   density=0.75
+resolution  voidage coupling=voidFraction
 DEFS
 ./Allrun resolution -definitions resolutionRuns -short -coarse -j 2 > log.resolution 2>&1 \
     || { cat log.resolution; exit 1; }
@@ -93,6 +94,9 @@ cellsDense=$(cd runs/resolution/dense && checkMesh -noFunctionObjects 2>/dev/nul
 [ -n "$cellsStl" ] && [ -n "$cellsDense" ] && [ "$cellsDense" -gt "$((2 * cellsStl))" ] \
     || { echo "FAIL density=0.75 gave $cellsDense cells against $cellsStl at -coarse's 0.5"; exit 1; }
 echo "ok   density=0.75: $cellsDense cells against $cellsStl at density 0.5"
+grep -q 'Gas equations: with the gas volume fraction alphac' runs/resolution/voidage/log.pneuBendFoam \
+    || { echo "FAIL coupling=voidFraction did not reach the run"; grep 'Gas equations' runs/resolution/voidage/log.pneuBendFoam; exit 1; }
+echo "ok   coupling=voidFraction: $(grep -h 'Gas equations' runs/resolution/voidage/log.pneuBendFoam)"
 printf 'resolution  bad  wallSurface=stlFile\n' > badRuns
 if ./Allrun resolution -definitions badRuns -short -coarse > log.bad 2>&1; then
     echo "FAIL wallSurface=stlFile was accepted"; exit 1
