@@ -15,11 +15,13 @@
 #   - its Courant number within 7.5-9 (the fixed step's 8.2 of the 3 s run;
 #     the start of the injection moves it by a few %) and its safe step
 #     deltaT x 6.5/Co to the message's 6 digits (1e-5 relative);
-#   - its swing relative to the mean is past the limit 0.1, and the window
-#     one step earlier (pressureDrop.dat, written every step here, 8
-#     digits) is not (1e-6: the file's rounding), i.e. the guard stopped at
-#     the first step past its limit and computes the same dp as the
-#     pressureDrop function object's dp_piezometric.
+#   - its swing relative to the mean is past the limit 0.1, so is the
+#     window ending at each of the 19 steps before (pressureDrop.dat,
+#     written every step here, 8 digits; 1e-6: the file's rounding), and
+#     the window ending 20 steps before is not (or was not checked yet),
+#     i.e. the guard stopped at the 20th step in a row past its limit (an
+#     oscillation that persists; the message says how many) and computes
+#     the same dp as the pressureDrop function object's dp_piezometric.
 # The counterpart that must not trip (the same case at speed fast's Courant
 # target) is tests/cases/coupled_fastCourant.sh.
 #------------------------------------------------------------------------------
@@ -75,15 +77,24 @@ rows = [l.split() for l in open('postProcessing/pressureDrop/0/pressureDrop.dat'
 t = [float(r[0]) for r in rows]
 dp = [float(r[4]) for r in rows]
 check(abs(t[-1] + 1e-3 - tStop) < 1e-9, 'pressureDrop.dat ends one step before the stop (t = %g s)' % t[-1])
-last = dp[-window:]
-s = sum(abs(last[i] - 0.5*(last[i - 1] + last[i + 1])) for i in range(1, window - 1))/(window - 2)
-scale = max(sum(abs(x) for x in last)/window, 0.5*1.225*16**2)
-if t[-1] >= start:
-    check(s/scale <= limit*(1 + 1e-6), 'the window one step earlier: swing %.4g Pa = %.4g of the mean, within the limit'
-          % (s, s/scale))
+def relativeSwing(end):
+    w = dp[end - window:end]
+    sw = sum(abs(w[i] - 0.5*(w[i - 1] + w[i + 1])) for i in range(1, window - 1))/(window - 2)
+    return sw/max(sum(abs(x) for x in w)/window, 0.5*1.225*16**2)
+
+
+n = len(dp)
+past = [relativeSwing(n - k) for k in range(0, window - 1)]
+check(min(past) > limit*(1 - 1e-6),
+      'the windows ending at each of the %d steps before the stop: swing past the limit (the smallest %.4g)'
+      % (window - 1, min(past)))
+check('past it at each of the last %d steps' % window in log, 'the message: past the limit at each of the last %d steps' % window)
+end = n - (window - 1)
+if end >= window and t[end - 1] >= start:
+    check(relativeSwing(end) <= limit*(1 + 1e-6),
+          'the window ending %d steps before the stop: %.4g of the mean, within the limit' % (window, relativeSwing(end)))
 else:
-    print('     (the stop is the guard\'s first check: the window one step earlier, %.4g of the mean, was not checked)'
-          % (s/scale))
+    print('     (the window ending %d steps before the stop was before the guard\'s start: not checked)' % window)
 check(float(dpMin) <= min(dp[-window + 1:]) + 1e-3 and max(dp[-window + 1:]) <= float(dpMax) + 1e-3,
       "the message's range %s..%s Pa holds the function object's dp of the window" % (dpMin, dpMax))
 finish()

@@ -79,7 +79,8 @@ Foam::pressureDropSwing::pressureDropSwing
     window_(pimpleDict.lookupOrDefault<label>("pressureDropSwingWindow", 20)),
     rho_(rho),
     settledTime_(phi.time().value()),
-    voidFraction_(voidFraction)
+    voidFraction_(voidFraction),
+    beyond_(0)
 {
     if (!(maxSwing_ > 0))
     {
@@ -168,7 +169,10 @@ void Foam::pressureDropSwing::check
     }
     const scalar s = swing(dp_);
     const scalar scale = max(meanDp, meanDynamic);
-    if (s > maxSwing_*scale)
+    // (beyond the limit at each of window_ steps in a row: an oscillation
+    // that persists, not a transient that decays within a window)
+    beyond_ = s > maxSwing_*scale ? beyond_ + 1 : 0;
+    if (beyond_ >= window_)
     {
         const scalar dt = runTime.deltaTValue();
         const scalar CoNum = 0.5*gMax
@@ -189,7 +193,8 @@ void Foam::pressureDropSwing::check
             << " step-to-step swing of " << s << " Pa = " << s/scale
             << " of the mean pressure drop (limit "
             << maxSwing_ << ", 'maxPressureDropSwing' in " << dictName_
-            << "; a developed flow changes over many steps)." << nl;
+            << ", past it at each of the last " << beyond_ << " steps; a"
+            << " developed flow changes over many steps)." << nl;
         if (voidFraction_)
         {
             FatalError

@@ -20,8 +20,12 @@ Description
     pressure keeps a dp near zero from inflating it).  A developed flow
     changes over many gas steps, so s/dp is small; a gas step past the
     coupled flow's stability alternates dp from step to step.  Above
-    `maxPressureDropSwing` the run stops with the measured swing, the
-    Courant number and the safe gas step.
+    `maxPressureDropSwing` at each of `pressureDropSwingWindow` steps in a
+    row (an oscillation that persists over two windows; a transient that
+    decays within one passes: voidFraction at speed fast alternated 105,
+    77, 97, 88 ... 95 Pa over the 20 steps after the injection's start in a
+    developed gas, s/dp 0.10, and stayed at 0.004 after it) the run stops
+    with the measured swing, the Courant number and the safe gas step.
 
     Data (base case A, speed fast's DEM step and drag source, particles from
     t = 0.2 s; benchmarks/speedAccuracy/results/fastCourant16.md; s/dp over
@@ -125,6 +129,9 @@ class pressureDropSwing
 
         //- The gas carries the gas volume fraction (coupling voidFraction)
         bool voidFraction_;
+
+        //- Consecutive steps with the window's swing past the limit
+        label beyond_;
 
 
 public:
