@@ -79,7 +79,7 @@ Foam::scalar Foam::gasTimeStep::nextTarget() const
 }
 
 
-void Foam::gasTimeStep::apply(const scalar dtLimit)
+void Foam::gasTimeStep::apply(const scalar dtLimit, const scalar courantStep)
 {
     courantDeltaT_ = dtLimit;
     if (demStep_ <= 0)
@@ -89,8 +89,22 @@ void Foam::gasTimeStep::apply(const scalar dtLimit)
         Info<< "deltaT = " << runTime_.deltaTValue() << endl;
         return;
     }
-    const label limitSteps =
+    label limitSteps =
         max(label(std::floor(dtLimit/demStep_*(1 + 1e-9))), label(1));
+    // A growth the whole sub-steps round away (below 5 sub-steps 1.2 times
+    // the step is less than one more): one sub-step more where the Courant
+    // target allows it, or a step cut to a few sub-steps never grows again
+    const label steps0 =
+        label(std::round(runTime_.deltaTValue()/demStep_));
+    if
+    (
+        dtLimit > runTime_.deltaTValue()*(1 + 1e-9)
+     && limitSteps <= steps0
+     && (steps0 + 1)*demStep_ <= courantStep*(1 + 1e-9)
+    )
+    {
+        limitSteps = steps0 + 1;
+    }
     label steps = limitSteps;
     const scalar toTarget = (nextTarget() - runTime_.value())/demStep_;
     const scalar targetSteps = std::round(toTarget);
@@ -125,7 +139,7 @@ void Foam::gasTimeStep::setInitial(const scalar CoNum)
     {
         dt = min(dt, maxCo_*runTime_.deltaTValue()/CoNum);
     }
-    apply(dt);
+    apply(dt, dt);
 }
 
 
@@ -138,7 +152,11 @@ void Foam::gasTimeStep::set(const scalar CoNum)
     const scalar maxDeltaTFact = maxCo_/(CoNum + SMALL);
     const scalar deltaTFact =
         min(min(maxDeltaTFact, 1 + 0.1*maxDeltaTFact), 1.2);
-    apply(min(deltaTFact*runTime_.deltaTValue(), maxDeltaT_));
+    apply
+    (
+        min(deltaTFact*runTime_.deltaTValue(), maxDeltaT_),
+        min(maxDeltaTFact*runTime_.deltaTValue(), maxDeltaT_)
+    );
 }
 
 

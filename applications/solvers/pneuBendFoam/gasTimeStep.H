@@ -113,8 +113,11 @@ class gasTimeStep
     // Private Member Functions
 
         //- Sets the gas step: at most dtLimit, whole DEM steps, hitting the
-        //  next write or end time
-        void apply(const scalar dtLimit);
+        //  next write or end time;
+        //  courantStep: the step of the Courant target itself (without
+        //  the growth limit), the bound of the one sub-step more that a
+        //  growth rounded away gets
+        void apply(const scalar dtLimit, const scalar courantStep);
 
         //- The time of the next write or the end, whichever is first [s]
         scalar nextTarget() const;
