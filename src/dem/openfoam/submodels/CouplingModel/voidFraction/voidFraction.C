@@ -39,6 +39,7 @@ Foam::couplingModels::voidFraction::voidFraction
     kernelRadius_(0),
     maxId_(0),
     idsKnown_(false),
+    anySeen_(false),
     injectedVolume_(0),
     visitedBy_(mesh.nCells(), 0)
 {
@@ -203,7 +204,8 @@ void Foam::couplingModels::voidFraction::updateVoidFraction
     scalarField particleVolume(mesh_.nCells(), Zero);
     scalar injected = 0;
     std::uint64_t maxId = maxId_;
-    std::uint64_t minEntering = maxId_ + 1;
+    // (ids start at 0: before any particle, every id is new)
+    std::uint64_t minEntering = anySeen_ ? maxId_ + 1 : 0;
     for (const entering& e : entering_)
     {
         minEntering = std::min(minEntering, e.id);
@@ -222,13 +224,15 @@ void Foam::couplingModels::voidFraction::updateVoidFraction
                     e = &known;
                 }
             }
-            if (!e && ids[i] > maxId_)
+            if (!e && (!anySeen_ || ids[i] > maxId_))
             {
                 const scalar speed =
                     std::sqrt(sqr(v[3*i]) + sqr(v[3*i + 1]) + sqr(v[3*i + 2]));
+                // (a slow particle, or one at rest, enters within 10 gas
+                // steps)
                 entering_.push_back
                 (
-                    entering{ids[i], t - 0.5*dt, 2*r[i]/max(speed, SMALL), 0}
+                    entering{ids[i], t - 0.5*dt, min(2*r[i]/max(speed, SMALL), 10*dt), 0}
                 );
                 e = &entering_.back();
             }
@@ -281,6 +285,7 @@ void Foam::couplingModels::voidFraction::updateVoidFraction
     // grow: the new ones lie above the largest of every processor)
     // (exact as a double below 2^53)
     maxId_ = std::uint64_t(returnReduce(scalar(maxId), maxOp<scalar>()));
+    anySeen_ = anySeen_ || returnReduce(n > 0, orOp<bool>());
     idsKnown_ = true;
 
     scalarField alphap(particleVolume/mesh_.V().field());

@@ -30,9 +30,11 @@ Description
     maxParticleFraction = 0.65 with a Warning.
 
     A particle enters as a sphere crossing the inlet plane at its speed: a
-    new particle (an id above the largest of the previous update) counts
+    new particle (an id above the largest of the previous update, or any
+    before the first particle) counts
     with the fraction s^2 (3 - 2 s) of its volume (the cap past a plane at
-    the depth 2 r s), s = age/(2 r/|v|) up to 1, its age counted from half
+    the depth 2 r s), s = age/(2 r/|v|) up to 1 (2 r/|v| at most 10 gas
+    steps: a particle at rest enters within those), its age counted from half
     the gas step in which it first appeared; the volume that entered since
     the previous update is injectedVolume(), and the solver takes it out of
     the gas inflow (a mixture volume flux fixed at the inlet, pneuBendFoam's
@@ -115,9 +117,11 @@ class voidFraction
         //- The kernel radius R [m] (set at the first update)
         scalar kernelRadius_;
 
-        //- The largest id of the previous update, and whether there was one
+        //- The largest id of the previous update, whether there was one,
+        //  and whether any particle was seen (ids start at 0)
         std::uint64_t maxId_;
         bool idsKnown_;
+        bool anySeen_;
 
         //- Volume entering since the previous update [m^3]
         scalar injectedVolume_;
