@@ -206,9 +206,10 @@ void Foam::couplingModels::voidFraction::updateVoidFraction
     std::uint64_t maxId = maxId_;
     // (ids start at 0: before any particle, every id is new)
     std::uint64_t minEntering = anySeen_ ? maxId_ + 1 : 0;
-    for (const entering& e : entering_)
+    for (entering& e : entering_)
     {
         minEntering = std::min(minEntering, e.id);
+        e.present = false;
     }
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -232,7 +233,7 @@ void Foam::couplingModels::voidFraction::updateVoidFraction
                 // steps)
                 entering_.push_back
                 (
-                    entering{ids[i], t - 0.5*dt, min(2*r[i]/max(speed, SMALL), 10*dt), 0}
+                    entering{ids[i], t - 0.5*dt, min(2*r[i]/max(speed, SMALL), 10*dt), 0, false}
                 );
                 e = &entering_.back();
             }
@@ -242,6 +243,7 @@ void Foam::couplingModels::voidFraction::updateVoidFraction
                 const scalar fraction = s*s*(3 - 2*s);
                 injected += volume*(fraction - e->fraction);
                 e->fraction = fraction;
+                e->present = true;
                 volume *= fraction;
             }
         }
@@ -267,16 +269,11 @@ void Foam::couplingModels::voidFraction::updateVoidFraction
     // The particles that have entered, or left (outlet, processor), are
     // done entering
     std::size_t kept = 0;
-    for (std::size_t k = 0; k < entering_.size(); ++k)
+    for (const entering& e : entering_)
     {
-        bool present = false;
-        for (std::size_t i = 0; i < n && !present; ++i)
+        if (e.present && e.fraction < 1)
         {
-            present = ids[i] == entering_[k].id;
-        }
-        if (present && entering_[k].fraction < 1)
-        {
-            entering_[kept++] = entering_[k];
+            entering_[kept++] = e;
         }
     }
     entering_.resize(kept);

@@ -135,6 +135,8 @@ class voidFraction
             scalar seen;
             scalar entryTime;
             scalar fraction;
+            //- Found among the particles in this update
+            bool present;
         };
 
         //- The particles still entering (a few: those of the last few
