@@ -5,7 +5,9 @@
 # -coarse makes every run of studyRuns (a check of the tooling, not a
 # result) and the report, which goes to runs/study/report/ (the study's own
 # README.md stays as tracked).  Checks: the report has its eight sections
-# and figures and one runs.csv row per run; every sweep member is mapped to
+# and figures and one runs.csv row per run; the runs' archive
+# (study/archive) gives the same report without the runs' fields, particles
+# and mesh; every sweep member is mapped to
 # a run by the settings the run has in its own dictionaries (a run removed
 # stops the report naming the member; a run a guard stopped is listed with
 # the guard's message); and the noise arithmetic against
@@ -69,6 +71,36 @@ print('gas along the riser axis: %d points, largest Ux %s: %s'
 ok &= good
 sys.exit(0 if ok else 1)
 PYEOF
+
+# The runs' archive (study/archive, written after the report): the report
+# remade from it alone (no fields, particles or mesh) is the same report
+archive=runs/study/report/runs
+for m in $(cat runs/study/members); do
+    [ -f $archive/$m.tar.xz ] || { echo "FAIL no archive of run $m in $archive"; exit 1; }
+done
+largest=$(ls -S $archive/*.tar.xz | head -n 1)
+size=$(stat -c %s "$largest")
+[ "$size" -lt 1000000 ] || { echo "FAIL $largest: $size bytes (a run's text output, < 1 MB)"; exit 1; }
+echo "ok   $(ls $archive/*.tar.xz | wc -l) runs archived, the largest $(basename "$largest") $size bytes"
+"$PNEUBEND_PYTHON" archive -unpack $archive unpacked > log.unpack 2>&1 || { cat log.unpack; exit 1; }
+find unpacked \( -name polyMesh -o -name lagrangian -o -name p_rgh \) -not -path '*/0/*' | grep -q . \
+    && { echo "FAIL the archive holds a mesh, particles or fields:"; find unpacked -name polyMesh | head; exit 1; }
+grep -q "^packed by study/archive from .*/runs/study/baseCaseA" unpacked/baseCaseA/archived \
+    || { echo "FAIL unpacked/baseCaseA/archived:"; cat unpacked/baseCaseA/archived; exit 1; }
+"$PNEUBEND_PYTHON" report unpacked > log.reportArchived 2>&1 || { cat log.reportArchived; exit 1; }
+cmp runs/study/report/results/runs.csv unpacked/report/results/runs.csv \
+    || { echo "FAIL runs.csv from the archive differs:"; diff runs/study/report/results/runs.csv \
+         unpacked/report/results/runs.csv | head; exit 1; }
+sed "s|$(pwd)/runs/study|RUNS|g" $report/README.md > README.fromRuns
+sed "s|$(pwd)/unpacked|RUNS|g" unpacked/report/README.md > README.fromArchive
+cmp README.fromRuns README.fromArchive \
+    || { echo "FAIL the report from the archive differs:"; diff README.fromRuns README.fromArchive | head; exit 1; }
+grep -q "^Base case A's gas |U| " README.fromArchive \
+    || { echo "FAIL no gas lines in the report from the archive"; exit 1; }
+for f in $(cd $report/results && ls *.png); do
+    cmp -s $report/results/$f unpacked/report/results/$f || { echo "FAIL figure $f from the archive differs"; exit 1; }
+done
+echo "ok   the report from the archive: runs.csv, README.md and $(ls $report/results/*.png | wc -l) figures the same"
 
 # A sweep member without its run stops the report, naming it
 cp runs/study/members members.all
