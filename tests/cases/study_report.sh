@@ -7,7 +7,8 @@
 # README.md stays as tracked).  Checks: the report has its eight sections
 # and figures and one runs.csv row per run; the runs' archive
 # (study/archive) gives the same report without the runs' fields, particles
-# and mesh; every sweep member is mapped to
+# and mesh; the solids fraction along the riser and the bend plane's map
+# against planted particles; every sweep member is mapped to
 # a run by the settings the run has in its own dictionaries (a run removed
 # stops the report naming the member; a run a guard stopped is listed with
 # the guard's message); and the noise arithmetic against
@@ -101,6 +102,72 @@ for f in $(cd $report/results && ls *.png); do
     cmp -s $report/results/$f unpacked/report/results/$f || { echo "FAIL figure $f from the archive differs"; exit 1; }
 done
 echo "ok   the report from the archive: runs.csv, README.md and $(ls $report/results/*.png | wc -l) figures the same"
+
+# The solids along the riser and on the bend's plane against planted
+# particles (the report's reader of OpenFOAM's lagrangian files, ascii and
+# binary): in base case A's geometry (D = 0.05 m, R = 0.05 m), two times; at
+# each a particle of d = 4 mm at (R, R + 3.5 D, 0), in the band 3-4 D, and one
+# in the horizontal pipe (the only one on the bend plane's map); at the second time one more of d = 2 mm in the band
+# 10-11 D.  Band volume pi/4 D^2 D: the fractions 3-4 D = V(4 mm)/Vband, 10-11
+# D = V(2 mm)/(2 Vband) (present at one of two times)
+"$PNEUBEND_PYTHON" - "$PWD" <<'PYEOF' || exit 1
+import importlib.machinery, importlib.util, math, os, shutil, struct, sys
+here = sys.argv[1]
+loader = importlib.machinery.SourceFileLoader('report', os.path.join(here, 'report'))
+spec = importlib.util.spec_from_loader('report', loader)
+report = importlib.util.module_from_spec(spec)
+loader.exec_module(report)
+case = os.path.join(here, 'planted')
+shutil.rmtree(case, ignore_errors=True)
+shutil.copytree(os.path.join(here, '..', 'baseCaseA', 'system'), os.path.join(case, 'system'))
+g = report.bendGeometry.BendGeometry.fromCase(case)
+D, R = g.D, g.R
+head = ('FoamFile\n{\n    version 2.0;\n    format %s;\n    class %s;\n    arch "LSB;label=32;scalar=64";\n'
+        '    object %s;\n}\n\n')
+def write(t, particles, binary):
+    folder = os.path.join(case, t, 'lagrangian', 'demCloud')
+    os.makedirs(folder)
+    os.makedirs(os.path.join(case, t, 'uniform'))
+    fmt = 'binary' if binary else 'ascii'
+    with open(os.path.join(folder, 'positions'), 'wb') as f:
+        f.write((head % (fmt, 'Cloud<passiveParticle>', 'positions')).encode())
+        f.write(b'%d\n(\n' % len(particles))
+        for x, y, z, d in particles:
+            f.write(b'(' + struct.pack('<dddi', x, y, z, 7) + b')\n' if binary
+                    else ('(%.17g %.17g %.17g) 7\n' % (x, y, z)).encode())
+        f.write(b')\n')
+    with open(os.path.join(folder, 'd'), 'wb') as f:
+        f.write((head % (fmt, 'scalarField', 'd')).encode())
+        f.write(b'%d\n(' % len(particles))
+        f.write(b''.join(struct.pack('<d', p[3]) for p in particles) if binary
+                else ('\n' + '\n'.join('%.17g' % p[3] for p in particles) + '\n').encode())
+        f.write(b')\n')
+inRiser = (R, R + 3.5*D, 0.0, 4e-3)
+horizontal = (-0.1, 0.0, 0.0, 3e-3)
+write('0.5', [inRiser, horizontal], binary=True)
+write('0.6', [inRiser, horizontal, (R + 0.01, R + 10.2*D, 0.005, 2e-3)], binary=False)
+run = {'case': case, 'geometry': g, 'window': (0.5, 0.6)}
+dist = report.particleDistribution(run)
+band = math.pi/4*D*D*D
+expected = {3.5: math.pi/6*4e-3**3/band, 10.5: 0.5*math.pi/6*2e-3**3/band}
+ok = True
+rows = {r[0]: r for r in dist['riser']}
+for y, f in sorted(expected.items()):
+    good = abs(rows[y][1] - f) <= 1e-6*f
+    print('band %g D: %.6g (planted %.6g): %s' % (y, rows[y][1], f, 'ok' if good else 'FAIL'))
+    ok &= good
+others = sum(r[1] for y, r in rows.items() if y not in expected)
+print('the other bands: %g (0 planted): %s' % (others, 'ok' if others == 0 else 'FAIL'))
+ok &= others == 0
+total = sum(map(sum, dist['plane']))
+x0, y0, cell = dist['origin']
+print('bend plane: %.6g particle centres per time (planted: 1 in its extent, the horizontal pipe\'s; the riser\'s '
+      'are above it; (x0, y0) = (%.3g, %.3g) m, cell %.3g m): %s'
+      % (total, x0, y0, cell, 'ok' if abs(total - 1) < 1e-9 else 'FAIL'))
+ok &= abs(total - 1) < 1e-9
+sys.exit(0 if ok else 1)
+PYEOF
+echo "ok   the riser's solids fraction against planted particles"
 
 # A sweep member without its run stops the report, naming it
 cp runs/study/members members.all
