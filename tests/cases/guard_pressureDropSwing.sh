@@ -6,8 +6,8 @@
 # with speed fast's DEM step and drag source but the fixed gas step of
 # 1e-3 s that speed fast had before its Courant target (Co about 8.2),
 # particles injected from t = 0.  Its pressure drop alternates from step to
-# step once the particles are in (about 40/470 Pa at 0.6 s in the longer run
-# of benchmarks/speedAccuracy/results/fastCourant16.md); the run must stop
+# step once the particles are in (about 40/470 Pa at 0.6 s in a longer run,
+# measured 2026-12-17); the run must stop
 # with the guard's FatalError before t = 0.3 s, naming the measured swing,
 # the Courant number and the safe gas step.  Checks and their tolerances:
 #   - non-zero exit, the message, at a time past the guard's start (one

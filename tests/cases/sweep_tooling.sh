@@ -8,7 +8,7 @@
 # meshes and outlet heights follow the geometry (hydrostatic head
 # rho g (R + Lv) within 1 %), and the collision-free members have
 # particle-particle contacts switched off; the settings wallSurface,
-# stlKinkAngle, density and coupling reach the run and a wall that is none of the
+# stlKinkAngle, density, coupling and maxCo reach the run and a wall that is none of the
 # allowed ones is refused; the overlays of the run analysis
 # (pneuBendPlot) are made for every sweep; while members run, the sweep
 # prints their progress.
@@ -104,4 +104,25 @@ fi
 grep -q "wallSurface 'stlFile' is not allowed (allowed: meshFaces, bendGeometry, triSurface)" log.bad \
     || { echo "FAIL the refusal does not name the allowed walls:"; cat log.bad; exit 1; }
 echo "ok   wallSurface=stlFile refused: $(grep -h 'not allowed' log.bad)"
+
+# speed fast's Courant target per member (maxCo=, the study's RbyD1_noPP):
+# it reaches the run's gas step; out of (0, 6.5] or without the gas step
+# from a Courant target (speed reference) it is refused
+printf 'courant  co3  maxCo=3\n' > courantRuns
+./Allrun courant -definitions courantRuns -short -coarse -speed fast -j 1 > log.courant 2>&1 \
+    || { cat log.courant; exit 1; }
+grep -q '^deltaT = .*Courant target 3:' runs/courant/co3/log.pneuBendFoam \
+    || { echo "FAIL maxCo=3 did not reach the gas step:"; grep '^deltaT' runs/courant/co3/log.pneuBendFoam | tail -n 2; exit 1; }
+echo "ok   maxCo=3: $(grep '^deltaT = ' runs/courant/co3/log.pneuBendFoam | tail -n 1)"
+printf 'courant  bad  maxCo=9\n' > badRuns
+if ./Allrun courant -definitions badRuns -short -coarse -speed fast > log.bad 2>&1; then
+    echo "FAIL maxCo=9 was accepted"; exit 1
+fi
+grep -q "maxCo 9 is out of range (allowed: (0, 6.5]" log.bad || { echo "FAIL maxCo=9:"; cat log.bad; exit 1; }
+printf 'courant  bad  maxCo=3\n' > badRuns
+if ./Allrun courant -definitions badRuns -short -coarse > log.bad 2>&1; then
+    echo "FAIL maxCo=3 at speed reference was accepted"; exit 1
+fi
+grep -q "maxCo needs the gas step from a Courant target" log.bad || { echo "FAIL maxCo at reference:"; cat log.bad; exit 1; }
+echo "ok   maxCo=9 and maxCo at speed reference refused"
 echo PASS

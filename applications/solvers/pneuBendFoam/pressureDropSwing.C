@@ -231,10 +231,13 @@ void Foam::pressureDropSwing::check
             FatalError
                 << "half the step: the Courant number is already at most "
                 << courantTarget << ", where base case A at 16 m/s was"
-                << " steady";
+                << " steady; with 'adjustTimeStep yes' in system/controlDict"
+                << " 'maxCo " << 0.5*CoNum << ";' (the bend study's"
+                << " R/D 1 run without particle-particle contacts held at"
+                << " maxCo 3: tutorials/pneumaticBend/study/studyRuns)";
         }
         FatalError
-            << "; benchmarks/speedAccuracy/results/fastCourant16.md)."
+            << ")."
             << exit(FatalError);
     }
 }

@@ -28,7 +28,7 @@ Description
     with the measured swing, the Courant number and the safe gas step.
 
     Data (base case A, speed fast's DEM step and drag source, particles from
-    t = 0.2 s; benchmarks/speedAccuracy/results/fastCourant16.md; s/dp over
+    t = 0.2 s; measured 2026-12-17; s/dp over
     20-step windows): at 16 m/s and the fixed 1e-3 s step (Co 8.2) dp
     alternated between about 40 and 470 Pa from step to step, s/dp past 0.1
     from 0.022 s after the injection's start, 1.8 at 0.7 s.  Steady: 16 m/s
