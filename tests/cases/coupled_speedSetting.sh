@@ -12,7 +12,9 @@
 # adjustTimeStep, maxCo 6.5, maxDeltaT 1e-3 s; at 16 m/s:
 # coupled_fastCourant.sh), multiRate off (no particle qualified for free
 # flight over its gas step).  Case B's fast setting keeps its gas step (its
-# Courant number) and multiRate on (its 5e-5 s step frees particles).
+# Courant number) and is its reference's DEM step without multi-rate
+# stepping (2.5e-6 s with multiRate on moved its bend contacts by 8 % against
+# the reference run: benchmarks/speedAccuracy/results/extremes.md).
 #------------------------------------------------------------------------------
 . "$PNEUBEND_DIR/tests/cases/coupled_functions"
 for c in baseCaseA verificationCaseB; do
@@ -58,7 +60,7 @@ runSetting baseCaseA fast || true
 runSetting verificationCaseB fast || true
 expect baseCaseA.reference 0.0001 1e-06 off
 expect baseCaseA.fast 0.001 4e-06 off
-expect verificationCaseB.fast 5e-05 2.5e-06 on
+expect verificationCaseB.fast 5e-05 1e-06 off
 check "baseCaseA.fast: dragSource semiImplicit" "grep -q 'dragSource semiImplicit' baseCaseA.fast/log.pneuBendFoam"
 # (the coarse mesh at 11.9 m/s: Co about 3, below the target, so the step
 # stays maxDeltaT = 1e-3 s and the 20 steps above hold)
@@ -66,7 +68,7 @@ check "baseCaseA.fast: gas step from the Courant target 6.5, 1e-3 s at most, in 
     "grep -q 'Gas step from the Courant target: maxCo 6.5, maxDeltaT 0.001 s, whole DEM sub-steps of 4e-06 s' baseCaseA.fast/log.pneuBendFoam"
 check "baseCaseA.reference: fixed gas step" "! grep -q 'Gas step from the Courant target' baseCaseA.reference/log.pneuBendFoam"
 check "baseCaseA.reference: dragSource explicit" "grep -q 'dragSource explicit' baseCaseA.reference/log.pneuBendFoam"
-check "verificationCaseB.fast: particles in free flight (multi-rate), dragSource explicit" "grep -q 'in free flight' verificationCaseB.fast/log.pneuBendFoam && grep -q 'dragSource explicit' verificationCaseB.fast/log.pneuBendFoam"
+check "verificationCaseB.fast: dragSource explicit" "grep -q 'dragSource explicit' verificationCaseB.fast/log.pneuBendFoam"
 for d in baseCaseA.reference baseCaseA.fast verificationCaseB.fast; do
     grep -m1 "DEM sub-step [0-9]" "$d/log.pneuBendFoam" | sed "s/^/     $d: /"
     grep "demCloud mass:" "$d/log.pneuBendFoam" | tail -1 | sed "s/^/     $d: /"
