@@ -29,33 +29,15 @@ BendPipeSurface::BendPipeSurface(const BendPipeGeometry& geometry) : geometry_(g
 bool BendPipeSurface::bendWallPoint(const Vec3& x, WallPoint& wall) const
 {
     const double r = geometry_.pipeRadius;
-    const double R = geometry_.bendRadius;
-    // The centre-line point nearest x and the offset d of x from it (normal to the centre line)
-    Vec3 axisPoint;
-    Vec3 offset;
-    if (x.x() < 0.0) {  // theta < 0: horizontal pipe
-        axisPoint = Vec3(x.x(), 0.0, 0.0);
-        offset = Vec3(0.0, x.y(), x.z());
-    } else if (x.y() > R) {  // theta > 90 deg: vertical pipe
-        axisPoint = Vec3(R, x.y(), 0.0);
-        offset = Vec3(x.x() - R, 0.0, x.z());
-    } else {  // the torus section
-        const double inPlaneX = x.x();
-        const double inPlaneY = x.y() - R;
-        const double fromCentre = std::hypot(inPlaneX, inPlaneY);
-        if (!(fromCentre > 0.0)) {  // the centre of curvature: behind the inner wall
-            wall.distance = r - R;
-            return false;
-        }
-        const double scale = R / fromCentre;
-        axisPoint = Vec3(scale * inPlaneX, R + scale * inPlaneY, 0.0);
-        offset = x - axisPoint;
+    double offset[3];
+    if (!centreLineOffset(x, offset)) {
+        wall.distance = r - geometry_.bendRadius;
+        return false;
     }
-    const double rho = offset.norm();
+    const double rho = std::sqrt(squaredLength(offset));
     wall.distance = r - rho;
     if (!(rho < r)) return false;
-    wall.inwardNormal = rho > 1e-12 * r ? Vec3(-offset / rho) : Vec3(Vec3::UnitY());
-    wall.point = x - wall.distance * wall.inwardNormal;
+    fillWallPoint(x, offset, rho, wall);
     return true;
 }
 
@@ -119,16 +101,6 @@ int BendPipeSurface::mitreWallPoints(const Vec3& x, double reach, WallPoint* out
     }
     if (count == 2 && out[1].distance < out[0].distance) std::swap(out[0], out[1]);
     return count;
-}
-
-int BendPipeSurface::nearbyWallPoints(const Vec3& x, double reach, WallPoint* out) const
-{
-    if (isMitre()) return mitreWallPoints(x, reach, out);
-    WallPoint wall;
-    if (!bendWallPoint(x, wall)) return -1;
-    if (!(wall.distance < reach)) return 0;
-    out[0] = wall;
-    return 1;
 }
 
 double BendPipeSurface::distanceToWall(const Vec3& x) const

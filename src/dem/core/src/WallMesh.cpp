@@ -264,8 +264,12 @@ int WallMesh::nearestFacetCached(const Vec3& x, NearestFacetCache& cache) const
 {
     if (cache.facet >= 0) {
         constexpr double margin = 1e-9;  // [m], NearestFacetCache.hpp
-        const double bound = cache.clearance - (x - cache.anchor).norm() - margin;
+        const double moved = (x - cache.anchor).norm();
+        const double bound = cache.clearance - moved - margin;
         if (bound > 0.0) {
+            // (the cached facet within d(anchor) + moved: passes unmeasured, NearestFacetCache.hpp)
+            const double farthest = cache.distance + moved + margin;
+            if (farthest < bound && farthest < reach_) return cache.facet;
             const double distanceSquared = squaredDistanceToFacet(static_cast<std::size_t>(cache.facet), x);
             if (distanceSquared < bound * bound && distanceSquared < reach_ * reach_) return cache.facet;
         }
@@ -274,6 +278,7 @@ int WallMesh::nearestFacetCached(const Vec3& x, NearestFacetCache& cache) const
     const int facet = nearestFacetWithin(x, reach_, nearestSquared, runnerUpSquared);
     cache.anchor = x;
     cache.clearance = std::sqrt(runnerUpSquared);
+    cache.distance = std::sqrt(nearestSquared);
     cache.facet = facet;
     return facet;
 }

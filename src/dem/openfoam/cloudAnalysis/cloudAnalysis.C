@@ -9,10 +9,10 @@
 #include "dictionaryChecks.H"
 #include "demCoreBridge.H"
 #include "bendGeometry.H"
+#include "pneuBendDEM/BendHalves.hpp"
 
 #include "IOdictionary.H"
 #include "OSspecific.H"
-#include "mathematicalConstants.H"
 
 #include <algorithm>
 #include <cmath>
@@ -215,13 +215,7 @@ Foam::cloudAnalysis::cloudAnalysis
             2,
             [xc, yc](const double* p, bool)
             {
-                const double theta =
-                    std::atan2(p[0] - xc, yc - p[1])*180.0/constant::mathematical::pi;
-                if (theta < 0 || theta > 90)
-                {
-                    return -1;
-                }
-                return theta < 45 ? 0 : 1;
+                return pneuBend::dem::bendHalf(p[0] - xc, yc - p[1]);
             },
             true
         );

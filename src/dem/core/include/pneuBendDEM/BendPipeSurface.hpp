@@ -31,6 +31,8 @@
 
 #include "pneuBendDEM/Types.hpp"
 
+#include <cmath>
+
 namespace pneuBend {
 namespace dem {
 
@@ -76,6 +78,13 @@ public:
 private:
     /// R > 0: the one wall point of x; false if x is behind the wall.
     bool bendWallPoint(const Vec3& x, WallPoint& wall) const;
+    /// R > 0: the offset of x from its nearest centre-line point; false at the centre of
+    /// curvature (behind the inner wall).
+    bool centreLineOffset(const Vec3& x, double (&offset)[3]) const;
+    /// |offset|^2, summed in the order of Eigen's squaredNorm of a 3-vector.
+    static double squaredLength(const double (&offset)[3]);
+    /// R > 0: the wall point of x at `offset` (length rho < r) from the centre line.
+    void fillWallPoint(const Vec3& x, const double (&offset)[3], double rho, WallPoint& wall) const;
     /// Mitre: the wall points of x (count), or -1 behind the wall; `reach` limits them.
     int mitreWallPoints(const Vec3& x, double reach, WallPoint* out) const;
     /// Mitre: nearest point of the cut edge to x.
@@ -85,6 +94,66 @@ private:
     Vec3 lower_;
     Vec3 upper_;
 };
+
+inline bool BendPipeSurface::centreLineOffset(const Vec3& x, double (&offset)[3]) const
+{
+    // (plain doubles, not a Vec3: the components are written one by one, and a packed load of
+    // them stalls on the stores)
+    const double R = geometry_.bendRadius;
+    // The centre-line point nearest x and the offset of x from it (normal to the centre line)
+    if (x.x() < 0.0) {  // theta < 0: horizontal pipe
+        offset[0] = 0.0;
+        offset[1] = x.y();
+        offset[2] = x.z();
+    } else if (x.y() > R) {  // theta > 90 deg: vertical pipe
+        offset[0] = x.x() - R;
+        offset[1] = 0.0;
+        offset[2] = x.z();
+    } else {  // the torus section: from (R sin t, R - R cos t, 0)
+        const double inPlaneX = x.x();
+        const double inPlaneY = x.y() - R;
+        const double fromCentre = std::hypot(inPlaneX, inPlaneY);
+        if (!(fromCentre > 0.0)) return false;  // the centre of curvature: behind the inner wall
+        const double scale = R / fromCentre;
+        offset[0] = x.x() - scale * inPlaneX;
+        offset[1] = x.y() - (R + scale * inPlaneY);
+        offset[2] = x.z();
+    }
+    return true;
+}
+
+inline double BendPipeSurface::squaredLength(const double (&offset)[3])
+{
+    return (offset[0] * offset[0] + offset[1] * offset[1]) + offset[2] * offset[2];
+}
+
+inline void BendPipeSurface::fillWallPoint(const Vec3& x, const double (&offset)[3], double rho, WallPoint& wall) const
+{
+    wall.distance = geometry_.pipeRadius - rho;
+    wall.inwardNormal = rho > 1e-12 * geometry_.pipeRadius ? Vec3(-offset[0] / rho, -offset[1] / rho, -offset[2] / rho)
+                                                           : Vec3(Vec3::UnitY());
+    wall.point = x - wall.distance * wall.inwardNormal;
+}
+
+inline int BendPipeSurface::nearbyWallPoints(const Vec3& x, double reach, WallPoint* out) const
+{
+    if (isMitre()) return mitreWallPoints(x, reach, out);
+    // (bendWallPoint's arithmetic; inline, and the root, the normal and the point only near
+    // the reach: most calls are of particles within the contact list's skin of the wall,
+    // not touching it. rho^2 below (1 - 1e-12) (r - reach)^2 puts r - rho beyond reach by
+    // far more than its round-off: the test below would say the same.)
+    const double r = geometry_.pipeRadius;
+    double offset[3];
+    if (!centreLineOffset(x, offset)) return -1;
+    const double rhoSquared = squaredLength(offset);
+    const double inner = r - reach;
+    if (inner > 0.0 && rhoSquared < (1.0 - 1e-12) * inner * inner) return 0;
+    const double rho = std::sqrt(rhoSquared);
+    if (!(rho < r)) return -1;
+    if (!(r - rho < reach)) return 0;
+    fillWallPoint(x, offset, rho, out[0]);
+    return 1;
+}
 
 } // namespace dem
 } // namespace pneuBend
