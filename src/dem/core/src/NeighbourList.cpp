@@ -75,7 +75,10 @@ void NeighbourList::buildAmong(const ParticleStore& particles, const std::vector
 void NeighbourList::buildPairs(const ParticleStore& particles, std::size_t indexCount)
 {
     // Reset the cells used by the previous build (kept for addParticle()).
-    for (std::int64_t cell : usedCells_) cellHead_[static_cast<std::size_t>(cell)] = -1;
+    for (std::int64_t cell : usedCells_) {
+        cellHead_[static_cast<std::size_t>(cell)] = -1;
+        cellOccupied_[static_cast<std::size_t>(cell) >> 6] = 0;
+    }
     usedCells_.clear();
     builtParticleCount_ = 0;
     addedSinceBuild_.clear();
@@ -112,9 +115,18 @@ void NeighbourList::buildPairs(const ParticleStore& particles, std::size_t index
     if (static_cast<std::int64_t>(cellHead_.size()) < cellCount) {
         // Grow with headroom: the particles' bounding box changes from build to build.
         cellHead_.assign(static_cast<std::size_t>(cellCount + cellCount / 2), -1);
+        cellOccupied_.assign((cellHead_.size() >> 6) + 1, 0);
     }
     nextInCell_.resize(n);
     const double inverseCell = 1.0 / cellSize;
+    // Whether any of the cells first..last (at most 64 apart) holds particles
+    auto anyOccupied = [this](std::int64_t first, std::int64_t last) {
+        const std::size_t firstWord = static_cast<std::size_t>(first) >> 6, lastWord = static_cast<std::size_t>(last) >> 6;
+        const std::uint64_t fromFirst = ~std::uint64_t(0) << (first & 63);
+        const std::uint64_t toLast = ~std::uint64_t(0) >> (63 - (last & 63));
+        if (firstWord == lastWord) return (cellOccupied_[firstWord] & fromFirst & toLast) != 0;
+        return (cellOccupied_[firstWord] & fromFirst) != 0 || (cellOccupied_[lastWord] & toLast) != 0;
+    };
     auto cellCoordinate = [&](double value, double origin, std::int64_t cells) {
         std::int64_t c = static_cast<std::int64_t>((value - origin) * inverseCell);
         return std::min(std::max<std::int64_t>(c, 0), cells - 1);
@@ -127,7 +139,10 @@ void NeighbourList::buildPairs(const ParticleStore& particles, std::size_t index
         const std::int64_t cz = cellCoordinate(x[k].z(), lower.z(), nz);
         const std::int64_t cell = (cz * ny + cy) * nx + cx;
         cellOfParticle_[k] = cell;
-        if (cellHead_[static_cast<std::size_t>(cell)] < 0) usedCells_.push_back(cell);
+        if (cellHead_[static_cast<std::size_t>(cell)] < 0) {
+            usedCells_.push_back(cell);
+            cellOccupied_[static_cast<std::size_t>(cell) >> 6] |= std::uint64_t(1) << (cell & 63);
+        }
         nextInCell_[k] = cellHead_[static_cast<std::size_t>(cell)];
         cellHead_[static_cast<std::size_t>(cell)] = static_cast<std::int64_t>(k);
     }
@@ -153,7 +168,11 @@ void NeighbourList::buildPairs(const ParticleStore& particles, std::size_t index
         for (std::int64_t z = zFirst; z <= zLast; ++z) {
             for (std::int64_t y = yFirst; y <= yLast; ++y) {
                 const std::int64_t row = (z * ny + y) * nx;
+                if (!anyOccupied(row + xFirst, row + xLast)) continue;
                 for (std::int64_t xCell = xFirst; xCell <= xLast; ++xCell) {
+                    if (!(cellOccupied_[static_cast<std::size_t>(row + xCell) >> 6] >> ((row + xCell) & 63) & 1)) {
+                        continue;
+                    }
                     for (std::int64_t j = cellHead_[static_cast<std::size_t>(row + xCell)]; j >= 0;
                          j = nextInCell_[static_cast<std::size_t>(j)]) {
                         if (static_cast<std::size_t>(j) <= i) continue;
