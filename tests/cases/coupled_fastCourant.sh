@@ -23,8 +23,9 @@
 #     of the same Courant limit (logged, in whole DEM steps) towards the
 #     same write time, at most two lengths k and k - 1, none above it;
 #   - a restart from the write time 0.2 s continues exactly: the same gas
-#     steps and pressure drop (pressureDrop.dat, every column to its 8
-#     digits) as the straight run to 0.25 s;
+#     steps and pressure drop (pressureDrop.dat, every column to its 17
+#     digits, the last bit: writePrecision 17 and the exact start time,
+#     exactStartTime.H) as the straight run to 0.25 s;
 #   - the pressure drop steady from step to step: from the guard's start
 #     (one flow-through time), its step-to-step swing over every 20-step
 #     window below 0.01 of the mean (pressureDrop.dat, every step; the
@@ -114,13 +115,20 @@ check(0 < worst < 0.01, 'pressure drop from t = %g s: largest step-to-step swing
       % (start, worst))
 print('     dp at the end %.1f Pa, %d gas steps, %d DEM sub-steps at the last' % (dp[-1], len(steps), steps[-1][0]))
 
-# The restart continues exactly: the same gas steps (time names) and every
-# column of pressureDrop.dat to its 8 digits
+# The restart starts at the written run's exact time (uniform/time's value,
+# not the folder name's 0.2), and continues exactly: the same gas steps
+# (time names) and every column of pressureDrop.dat to its 17 digits
+restartLog = open('../restart/log.pneuBendFoam').read()
+stored = re.search(r'^value\s+(\S+);', open('0.2/uniform/time').read(), re.M)
+started = re.search(r'^Start time 0\.2: the written run\'s exact time (\S+) s', restartLog, re.M)
+check(stored is not None and float(stored.group(1)) != 0.2
+      and started is not None and float(started.group(1)) == float(stored.group(1)),
+      'the restart starts at the written exact time %s s, not at 0.2' % (stored.group(1) if stored else '?'))
 straight = {r[0]: r for r in rows if float(r[0]) > 0.2}
 restart = [l.split() for l in open('../restart/postProcessing/pressureDrop/0.2/pressureDrop.dat')
            if not l.startswith('#')] if os.path.isfile('../restart/postProcessing/pressureDrop/0.2/pressureDrop.dat') else []
 check(restart and len(restart) == len(straight) and all(straight.get(r[0]) == r for r in restart),
-      'the restart from 0.2 s: %d gas steps, each the straight run\'s time and pressure drop to 8 digits (%d after 0.2 s)'
+      'the restart from 0.2 s: %d gas steps, each the straight run\'s time and pressure drop to 17 digits (%d after 0.2 s)'
       % (len(restart), len(straight)))
 finish()
 PYEOF

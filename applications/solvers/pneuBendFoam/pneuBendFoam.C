@@ -78,6 +78,7 @@ Usage
 #include "fvOptions.H"
 #include "demCloud.H"
 #include "completeTimeWrite.H"
+#include "exactStartTime.H"
 #include "caseChecks.H"
 #include "gasTimeStep.H"
 #include "pressureDropSwing.H"
@@ -115,6 +116,9 @@ int main(int argc, char *argv[])
     caseChecks::controlDict(args);
     #include "createTime.H"
     completeTimeWrite::checkStartTime(runTime, incompleteTimes);
+    // A restart at the written run's exact time, not its folder's rounded
+    // name (exactStartTime.H)
+    exactStartTime::restore(runTime);
     caseChecks::gravity(runTime);
     #include "createMesh.H"
     #include "createControl.H"
