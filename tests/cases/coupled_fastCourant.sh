@@ -5,7 +5,7 @@
 # gasTimeStep.H; system/controlDict adjustTimeStep yes, maxCo 6.5, maxDeltaT
 # 1e-3 s) where the fixed 1e-3 s oscillated: base case A at 16 m/s (the
 # sweeps' top gas velocity), the tutorial's speed fast otherwise unchanged,
-# particles injected from t = 0, to t = 0.25 s.  The counterpart of
+# particles injected from t = 0, to t = 0.3 s.  The counterpart of
 # tests/cases/guard_pressureDropSwing.sh (the same case at the fixed step,
 # which must trip the guard); this one must not.  Checks and tolerances:
 #   - the run ends, without the guard's message, particles injected, mass
@@ -22,10 +22,11 @@
 #   - the steps towards a write time spread evenly: within a run of steps
 #     of the same Courant limit (logged, in whole DEM steps) towards the
 #     same write time, at most two lengths k and k - 1, none above it;
-#   - a restart from the write time 0.2 s continues exactly: the same gas
-#     steps and pressure drop (pressureDrop.dat, every column to its 17
-#     digits, the last bit: writePrecision 17 and the exact start time,
-#     exactStartTime.H) as the straight run to 0.25 s;
+#   - a restart from the write time 0.2 s continues exactly (the exact start
+#     time and 17-digit time folders, exactStartTime.H): the same gas steps
+#     and pressure drop (pressureDrop.dat, every column) as the straight run
+#     to 0.3 s, and its time folder 0.3 (gas fields, particles, DEM state)
+#     the straight run's byte for byte;
 #   - the pressure drop steady from step to step: from the guard's start
 #     (one flow-through time), its step-to-step swing over every 20-step
 #     window below 0.01 of the mean (pressureDrop.dat, every step; the
@@ -39,7 +40,7 @@ sed -i "s/^speed .*/speed       fast;/" system/caseSettings
 sed -i "s/^Uinlet .*/Uinlet          (16 0 0);/" 0/U
 sed -i 's/writeInterval   10;/writeInterval   1;/' system/controlDict
 cat > system/controlDict.short <<'EOF'
-endTime         0.25;
+endTime         0.3;
 EOF
 cat > constant/cloudProperties.short <<'EOF'
 injectionStartTime 0;
@@ -117,7 +118,8 @@ print('     dp at the end %.1f Pa, %d gas steps, %d DEM sub-steps at the last' %
 
 # The restart starts at the written run's exact time (uniform/time's value,
 # not the folder name's 0.2), and continues exactly: the same gas steps
-# (time names) and every column of pressureDrop.dat to its 17 digits
+# (time names), every column of pressureDrop.dat, and the final time folder
+# byte for byte
 restartLog = open('../restart/log.pneuBendFoam').read()
 stored = re.search(r'^value\s+(\S+);', open('0.2/uniform/time').read(), re.M)
 started = re.search(r'^Start time 0\.2: the written run\'s exact time (\S+) s', restartLog, re.M)
@@ -128,7 +130,14 @@ straight = {r[0]: r for r in rows if float(r[0]) > 0.2}
 restart = [l.split() for l in open('../restart/postProcessing/pressureDrop/0.2/pressureDrop.dat')
            if not l.startswith('#')] if os.path.isfile('../restart/postProcessing/pressureDrop/0.2/pressureDrop.dat') else []
 check(restart and len(restart) == len(straight) and all(straight.get(r[0]) == r for r in restart),
-      'the restart from 0.2 s: %d gas steps, each the straight run\'s time and pressure drop to 17 digits (%d after 0.2 s)'
+      'the restart from 0.2 s: %d gas steps, each the straight run\'s time and pressure drop (%d after 0.2 s)'
       % (len(restart), len(straight)))
+import filecmp
+names = ['U', 'p_rgh', 'phi', 'k', 'epsilon', 'nut', 'uniform/demState', 'uniform/time',
+         'lagrangian/demCloud/U', 'lagrangian/demCloud/positions']
+same = [n for n in names if os.path.isfile(os.path.join('0.3', n)) and os.path.isfile(os.path.join('../restart/0.3', n))
+        and filecmp.cmp(os.path.join('0.3', n), os.path.join('../restart/0.3', n), shallow=False)]
+check(len(same) == len(names), 'the restart\'s time folder 0.3 is the straight run\'s byte for byte: %d of %d files (%s)'
+      % (len(same), len(names), ', '.join(n for n in names if n not in same) or 'all'))
 finish()
 PYEOF

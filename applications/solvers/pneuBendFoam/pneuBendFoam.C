@@ -249,6 +249,12 @@ int main(int argc, char *argv[])
         const auto outputStart = std::chrono::steady_clock::now();
         // (the written inlet holds the set velocity)
         mixtureInletFlux.restore();
+        // The time folders at 17 digits whatever writePrecision says (the
+        // log and the messages keep it): binary fields keep their uniform
+        // entries in ascii (the inlet's k, epsilon and nut), and at 8 digits
+        // a restart read them a bit off (exactStartTime.H)
+        const unsigned int logPrecision =
+            IOstream::defaultPrecision(exactStartTime::writePrecision);
         const bool writeTime = runTime.writeTime();
         if (writeTime)
         {
@@ -272,6 +278,7 @@ int main(int argc, char *argv[])
             );
             demCloudPtr->write();
         }
+        IOstream::defaultPrecision(logPrecision);
         if (writeTime)
         {
             completeTimeWrite::end(runTime);

@@ -19,10 +19,17 @@ Description
     so the two clocks would even disagree.
 
     restore() sets the time to the stored value when the stored name is the
-    start folder's (the same write, not a renamed folder): a run restarted
-    from any write time continues as the uninterrupted run does, bit for bit
-    (tests/cases/coupled_fastCourant.sh).  Without uniform/time, or with
-    another name in it, the time stays the folder's.
+    start folder's (the same write, not a renamed folder).  Without
+    uniform/time, or with another name in it, the time stays the folder's.
+
+    The other half of an exact restart: pneuBendFoam writes its time folders
+    at writePrecision digits (17, enough for any double to read back the
+    same) whatever the case's writePrecision (the log and the messages keep
+    that): writeFormat binary keeps a field's uniform entries in ascii (the
+    inlet's k, epsilon and nut, 'uniform 44.159148' at 8 digits), which a
+    restart read a bit off.  With both, a run restarted from any write time
+    continues as the uninterrupted run does, bit for bit
+    (tests/cases/coupled_fastCourant.sh).
 
 Usage
     No keywords.  In the solver, after createTime.H:
@@ -52,6 +59,9 @@ namespace Foam
 class exactStartTime
 {
 public:
+
+    //- Digits of the time folders' ascii numbers (a double's round trip)
+    static constexpr unsigned int writePrecision = 17;
 
     //- Sets runTime's value to its start folder's uniform/time value (see
     //  above); true if it changed it
