@@ -6,8 +6,9 @@
 # t = 0.03 s), the breakdown window, the gas alone on 1 core and on 2 cores
 # (decomposePar, mpirun -np 2 -parallel, a few gas steps), solids flux x2 and
 # x4, three mesh densities from t = 0, the coupled run with concurrentDEM on
-# and decomposed over 2 processors (scotch, hierarchical, and pneuBendDecompose's
-# cuts along the pipe axis: axis, axisBalanced);
+# and decomposed over 2 processors (scotch, scotch with concurrentDEM on,
+# hierarchical, and pneuBendDecompose's cuts along the pipe axis: axis,
+# axisBalanced);
 # then -log on the breakdown run's log (a check of the tooling, not a result).
 # Checks: every table has its rows with finite numbers (the decomposed
 # coupled rows with their DEM imbalance), the
@@ -81,8 +82,8 @@ cores = t.get('Cores', [])
 names = [r[0] for r in cores[1:]]
 check(names[:5] == ['gas alone, 1 core', 'gas alone, 2 cores', 'coupled: gas (PIMPLE loop)',
                     'coupled: total', 'coupled, 2 cores: concurrentDEM']
-      and [n.split(' (')[0] for n in names[5:]] == ['coupled, 2 processors decomposed']*4
-      and [n.split(' (')[1].split(';')[0] for n in names[5:]] == ['scotch', 'hierarchical', 'axis', 'axisBalanced'],
+      and [n.split(' (')[0] for n in names[5:]] == ['coupled, 2 processors decomposed']*5
+      and [n.split(' (')[1].split(';')[0] for n in names[5:]] == ['scotch', 'scotchConcurrent', 'hierarchical', 'axis', 'axisBalanced'],
       'cores rows %s' % names)
 header = cores[0] if cores else []
 for r in cores[1:]:
@@ -90,11 +91,13 @@ for r in cores[1:]:
     check(finite([cells['cells'], cells['wall time per gas step [s]'], cells['per simulated second [s/s]']])
           and float(cells['per simulated second [s/s]']) > 0,
           '%-26s %s s/s' % (r[0], cells['per simulated second [s/s]']))
-for method in ('scotch', 'hierarchical', 'axis', 'axisBalanced'):
+for method in ('scotch', 'scotchConcurrent', 'hierarchical', 'axis', 'axisBalanced'):
     logD = open('work/short/decomposed_%s/log.pneuBendFoam' % method).read()
     check(re.search(r'^nProcs\s*:\s*2', logD, re.M) is not None and 'decomposed over 2 processors' in logD
           and '\nEnd' in logD and re.search(r'\(load imbalance: slowest/mean work [0-9.]+\)', logD) is not None,
           'the decomposed coupled run (%s) ran on 2 processes with its particles to its end' % method)
+    check(('concurrentDEM: the DEM and coupling lines ran on the DEM thread' in logD) == (method == 'scotchConcurrent'),
+          'the decomposed coupled run (%s): %s' % (method, 'a DEM thread' if method == 'scotchConcurrent' else 'no DEM thread'))
 logC = open('work/short/concurrent/log.pneuBendFoam').read()
 check('concurrentDEM: the DEM and coupling lines ran on the DEM thread' in logC and '\nEnd' in logC,
       'the coupled 2-core run ran the DEM on its thread to its end')

@@ -9,9 +9,8 @@
 # reads the root case's constant/cloudProperties, and once took its absence
 # for a gas-only case).  Every processor writes its particles (lagrangian
 # fields and DEM state), and reconstructPar (which reconstructs the lagrangian fields with the gas fields in v1912; it has no -lagrangian option) gathers them.
-# A setting the decomposed DEM does not support stops the run with a
-# message naming the entry (concurrentDEM), never silently (multiRate runs
-# decomposed: parallel_multiRate).
+# (multiRate and concurrentDEM run decomposed: parallel_multiRate,
+# parallel_concurrentDEM.)
 # Case B (the mitre) runs decomposed too, its mass balanced.  The same case
 # without constant/cloudProperties runs the gas alone.
 #------------------------------------------------------------------------------
@@ -46,19 +45,6 @@ n=$(sed -n '/^[0-9][0-9]*$/{p;q}' 0.004/lagrangian/demCloud/origId 2>/dev/null)
 inDomain=$(grep -o ': [0-9]* in domain' log.parallel | tail -1 | awk '{print $2}')
 [ "${n:-x}" = "$inDomain" ] || fail "reconstructPar (fields and lagrangian): ${n:-no} particles, the run had $inDomain"
 echo "reconstructPar (fields and lagrangian): $n particles, as in the domain"
-
-# Not supported decomposed: stops with the entry named
-for setting in "concurrentDEM on"; do
-    set -- $setting
-    cp constant/cloudProperties constant/cloudProperties.orig
-    foamDictionary -entry "$1" -set "$2" constant/cloudProperties > /dev/null
-    if "${mpi[@]}" pneuBendFoam -parallel > "log.$1" 2>&1; then
-        fail "$1 $2 ran decomposed"
-    fi
-    grep -q "$1" "log.$1" || { tail "log.$1"; fail "the stop does not name '$1'"; }
-    echo "$1 $2: stopped naming the entry"
-    mv constant/cloudProperties.orig constant/cloudProperties
-done
 
 # Case B (the mitre, its exact wall, multiRate on as at its fast setting),
 # decomposed the same way: it runs

@@ -94,12 +94,13 @@ Description
     merges or splits it for reconstructPar / decomposePar -time.  multiRate
     works decomposed: a particle flies free only if it is also clear of the
     other processors' domains (pneuBendDEM/FreeFlight.hpp), so near the
-    processor boundaries fewer particles fly free than in serial.  Not
-    decomposed: concurrentDEM stops with a FatalIOError naming the entry
-    (the DEM's exchanges go through Pstream, whose request lists are not
-    thread-safe, and v1912 starts MPI with MPI_THREAD_SINGLE unless its
-    file handler needs threads: they cannot run on a thread beside the gas
-    solve's).
+    processor boundaries fewer particles fly free than in serial.
+    concurrentDEM works decomposed: the DEM's exchanges go over MPI on a
+    communicator of their own (parallel/mpiExchange.H), not through
+    Pstream, and pneuBendFoam asks MPI for MPI_THREAD_MULTIPLE (v1912 asks
+    for MPI_THREAD_SINGLE: mpiThreadSupport.C of the solver), so each
+    processor's DEM thread exchanges beside its gas solve; an MPI that
+    provides less stops the run naming the entry.
 
 Usage
     constant/cloudProperties (the keywords of the sub-models are described

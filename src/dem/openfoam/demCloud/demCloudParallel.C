@@ -21,14 +21,20 @@ void Foam::demCloud::decompose(const label inletPatch)
     {
         return;
     }
-    if (stepping_->concurrent())
+    // concurrentDEM: the DEM thread's exchanges (mpiExchange, a
+    // communicator of its own) beside the gas solve's Pstream calls on
+    // the main thread, which MPI allows at MPI_THREAD_MULTIPLE only
+    // (pneuBendFoam asks for it: mpiThreadSupport.C)
+    if (stepping_->concurrent() && !mpiExchange::threadMultiple())
     {
         FatalIOErrorInFunction(dict_)
             << "Entry 'concurrentDEM' in " << dict_.name() << ": a decomposed"
-            << " run (-parallel) steps the DEM on the main thread (its"
-            << " processor exchanges would meet the gas solve's MPI calls on"
-            << " another thread); set 'concurrentDEM off;' (allowed in"
-            << " parallel: off)" << exit(FatalIOError);
+            << " run steps the DEM on a thread beside the gas solve only if"
+            << " MPI provides MPI_THREAD_MULTIPLE; this MPI provides "
+            << mpiExchange::threadLevelName().c_str() << " (was the solver"
+            << " started by another program's MPI_Init?); set"
+            << " 'concurrentDEM off;' (allowed: on with MPI_THREAD_MULTIPLE,"
+            << " off)" << exit(FatalIOError);
     }
     decomposition_.reset(new cloudDecomposition(mesh_, inletPatch));
 
@@ -120,7 +126,14 @@ void Foam::demCloud::decompose(const label inletPatch)
         << Pstream::nProcs() << " processors ("
         << decomposition_->processorFaceCount() << " processor faces); each"
         << " owns the particles in its cells, with ghost copies of its"
-        << " neighbours' within contact reach" << endl;
+        << " neighbours' within contact reach"
+        << (
+               stepping_->concurrent()
+             ? "; concurrentDEM: the DEM exchanges on its thread beside the"
+               " gas solve (MPI_THREAD_MULTIPLE)"
+             : ""
+           )
+        << endl;
 }
 
 
@@ -223,7 +236,7 @@ void Foam::demCloud::reportDecomposition() const
     const label transfers = returnReduce(transfersSinceReport_, sumOp<label>());
     transfersSinceReport_ = 0;
     // The DEM's exchanges (ghost refreshes, migrations, injection votes)
-    const pstreamExchange& exchange = decomposition_->exchange();
+    const mpiExchange& exchange = decomposition_->exchange();
     const label exchanges = exchange.exchanges() - reportedExchanges_;
     const scalar bytes = returnReduce
     (

@@ -17,7 +17,7 @@ Description
     processor's cells, and makes every process inject the same particles
     (each kept by the processor holding its centre).  This class gives it:
 
-      - the process exchange over Pstream (pstreamExchange.H);
+      - the process exchange over MPI on its own communicator (mpiExchange.H);
       - ghostRanks: the processors whose cells come within a reach of a
         point, from the processor patch faces of the whole case (gathered
         once; each face bounded by the sphere around its centre through its
@@ -28,7 +28,7 @@ Description
         that ghostRanks can name for a point within a reach of this
         processor's cells (each cell bounded by the sphere around its centre
         through its farthest point), made symmetric; the DEM's exchanges then
-        go between neighbours only (pstreamExchange), and ghostRanks stops
+        go between neighbours only (mpiExchange), and ghostRanks stops
         the run if asked for a larger reach than the neighbours were found
         for;
       - injectionRank: the processor of the global inlet face under an
@@ -53,7 +53,7 @@ SourceFiles
 
 #include "fvMesh.H"
 #include "demCoreBridge.H"
-#include "pstreamExchange.H"
+#include "mpiExchange.H"
 
 #include <unordered_map>
 #include <vector>
@@ -73,7 +73,7 @@ class cloudDecomposition
 
         const fvMesh& mesh_;
 
-        pstreamExchange exchange_;
+        mpiExchange exchange_;
 
         // Processor faces of the whole case (each once)
 
@@ -138,7 +138,7 @@ public:
 
     // Member Functions
 
-        pstreamExchange& exchange()
+        mpiExchange& exchange()
         {
             return exchange_;
         }

@@ -2,13 +2,14 @@
     pneuBend: CFD-DEM of dilute pneumatic conveying through pipe bends
 -------------------------------------------------------------------------------
 Class
-    Foam::pstreamExchange
+    Foam::mpiExchange
 
 Description
     The DEM core's view of the processes of a parallel run
-    (pneuBend::coupling::ProcessExchange), over OpenFOAM's Pstream on the
-    world communicator: or- and max-reductions, and the exchange of byte
-    buffers between processes.
+    (pneuBend::coupling::ProcessExchange), over MPI on a communicator of its
+    own (a duplicate of OpenFOAM's world communicator, made at
+    construction): or- and max-reductions, and the exchange of byte buffers
+    between processes.
 
     Until setNeighbours() the bytes go between every pair of processes (one
     all-to-all of the sizes, then one all-to-all-v of the bytes: a latency
@@ -19,23 +20,29 @@ Description
     messages), and a message to any other process is an error: the cost of
     an exchange then depends on the number of neighbours, not of processes.
 
-    Every call is collective.  The DEM core calls it from the thread that
-    steps it (never beside another MPI call: a decomposed run is
-    sequential, concurrentDEM is refused).
+    Every call is collective over the processes.  It uses neither Pstream
+    nor its request list, and its messages cannot meet OpenFOAM's (another
+    communicator), so with concurrentDEM the DEM thread exchanges beside the
+    gas solve's Pstream calls on the main thread; MPI must then provide
+    MPI_THREAD_MULTIPLE (threadMultiple(): pneuBendFoam asks for it,
+    mpiThreadSupport.C).
 
 Usage
     No keywords: demCloud builds it in a parallel run.
 
 SourceFiles
-    pstreamExchange.C
+    mpiExchange.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef pstreamExchange_H
-#define pstreamExchange_H
+#ifndef mpiExchange_H
+#define mpiExchange_H
 
 #include "demCoreBridge.H"
 #include "List.H"
+
+#include <mpi.h>
+#include <string>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -43,19 +50,27 @@ namespace Foam
 {
 
 /*---------------------------------------------------------------------------*\
-                      Class pstreamExchange Declaration
+                        Class mpiExchange Declaration
 \*---------------------------------------------------------------------------*/
 
-class pstreamExchange
+class mpiExchange
 :
     public pneuBend::coupling::ProcessExchange
 {
     // Private Data
 
+        //- The DEM's own communicator
+        MPI_Comm comm_;
+
+        int rank_;
+        int nProcs_;
+
         //- Buffers of exchangeBytes, kept between calls
-        labelList sendSizes_, receiveSizes_;
-        List<int> sendCounts_, sendOffsets_, receiveCounts_, receiveOffsets_;
+        std::vector<int> sendSizes_, receiveSizes_;
+        std::vector<int> sendOffsets_, receiveOffsets_;
         std::vector<char> sendBuffer_, receiveBuffer_;
+        //- The requests of a neighbour exchange
+        std::vector<MPI_Request> requests_;
 
         //- The neighbour processes (ascending; empty: all-to-all)
         labelList neighbours_;
@@ -89,7 +104,24 @@ public:
 
     // Constructors
 
-        pstreamExchange();
+        //- Collective: duplicates the world communicator
+        mpiExchange();
+
+        mpiExchange(const mpiExchange&) = delete;
+        void operator=(const mpiExchange&) = delete;
+
+
+    //- Destructor: frees the communicator
+    ~mpiExchange();
+
+
+    // Static Functions
+
+        //- Whether MPI provides MPI_THREAD_MULTIPLE in this run
+        static bool threadMultiple();
+
+        //- The thread support MPI provides, as MPI names it
+        static std::string threadLevelName();
 
 
     // Member Functions
