@@ -16,7 +16,8 @@
 #   np 3 seq    the same decomposition, concurrentDEM off (what the lag
 #               changes: the concurrent run must not be this one)
 # Checks at t = 0.02 s: the np 3 concurrent run says MPI gave
-# MPI_THREAD_MULTIPLE and its profile books the DEM on its thread; the same
+# MPI_THREAD_MULTIPLE and its profile books the DEM on its thread, and on a
+# machine of fewer than 6 cores it warns that its 6 threads share cores; the same
 # particles as the serial concurrent run, every position within 1e-9 m and
 # velocity within 1e-7 m/s (parallel_cloudAgreement's round-off), the same
 # injected/exited/lost counts, the mass balance closed on every processor
@@ -60,6 +61,11 @@ check('concurrentDEM: the DEM exchanges on its thread beside the gas solve (MPI_
       'np 3: decomposed with the DEM on its own thread (MPI_THREAD_MULTIPLE)')
 check('concurrentDEM: the DEM and coupling lines ran on the DEM thread' in log,
       'np 3: the run profile books the DEM on its thread')
+# (3 processes on this machine's cores: fewer than 2 per process)
+import multiprocessing
+if multiprocessing.cpu_count() < 6:
+    check('a DEM thread beside each gas solve needs 2 cores per process' in log,
+          'np 3 on %d cores: the log warns that the threads share cores' % multiprocessing.cpu_count())
 check('concurrentDEM' not in logs['np3seq'].split('Starting time loop')[-1],
       'np 3 sequential: no DEM thread')
 rows = {}

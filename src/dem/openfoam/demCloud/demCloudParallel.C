@@ -37,6 +37,32 @@ void Foam::demCloud::decompose(const label inletPatch)
             << " off)" << exit(FatalIOError);
     }
     decomposition_.reset(new cloudDecomposition(mesh_, inletPatch));
+    if (stepping_->concurrent())
+    {
+        // Two threads per process (the gas solve, the DEM) need two cores
+        // each: otherwise every DEM sub-step's exchange waits for a thread
+        // that shares its core with a gas solve, slower than off
+        // (benchmarks/coupledRun/results/largerCase.md)
+        const label cores = mpiExchange::availableCores();
+        const label onHost = decomposition_->exchange().processesOnThisHost();
+        const label fewest = returnReduce(cores, minOp<label>());
+        const label most = returnReduce(onHost, maxOp<label>());
+        if (fewest < 2 || 2*most > returnReduce(cores, maxOp<label>()))
+        {
+            WarningInFunction
+                << "Entry 'concurrentDEM on' in " << dict_.name() << " with "
+                << Pstream::nProcs() << " processes: a DEM thread beside each"
+                << " gas solve needs 2 cores per process, but a process may"
+                << " run on " << fewest << " core(s) (its CPU affinity) with"
+                << " up to " << most << " processes on its host, so each DEM"
+                << " sub-step's exchange waits for threads sharing cores with"
+                << " the gas solves: expect it slower than 'concurrentDEM"
+                << " off;'.  Give each process 2 cores (mpirun --map-by"
+                << " slot:PE=2, or --bind-to none with at most half as many"
+                << " processes per host as cores) or set 'concurrentDEM off;'"
+                << endl;
+        }
+    }
 
     pneuBend::coupling::DecompositionData data;
     data.exchange = &decomposition_->exchange();

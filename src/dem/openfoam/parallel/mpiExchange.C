@@ -6,8 +6,11 @@
 #include "error.H"
 #include "runProfile.H"
 
+#include <sched.h>
+
 #include <algorithm>
 #include <limits>
+#include <thread>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -96,7 +99,37 @@ std::string Foam::mpiExchange::threadLevelName()
 }
 
 
+int Foam::mpiExchange::availableCores()
+{
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (sched_getaffinity(0, sizeof(set), &set) == 0)
+    {
+        return CPU_COUNT(&set);
+    }
+    return int(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+int Foam::mpiExchange::processesOnThisHost() const
+{
+    MPI_Comm host = MPI_COMM_NULL;
+    checkMpi
+    (
+        MPI_Comm_split_type
+        (
+            comm_, MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &host
+        ),
+        "host query"
+    );
+    int size = 1;
+    MPI_Comm_size(host, &size);
+    MPI_Comm_free(&host);
+    return size;
+}
+
 
 void Foam::mpiExchange::setNeighbours(const labelList& neighbours)
 {

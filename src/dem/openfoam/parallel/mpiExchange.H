@@ -123,6 +123,9 @@ public:
         //- The thread support MPI provides, as MPI names it
         static std::string threadLevelName();
 
+        //- The cores this process may run on (its CPU affinity)
+        static int availableCores();
+
 
     // Member Functions
 
@@ -134,6 +137,9 @@ public:
         {
             return neighbours_;
         }
+
+        //- The processes of the run on this process's host (collective)
+        int processesOnThisHost() const;
 
         int rank() const override;
         int processCount() const override;

@@ -52,7 +52,7 @@ public:
     /// p sent here (received is resized to processCount(); received[rank()] empty). The
     /// core sends an empty message to every rank it has nothing for, and only the ranks of
     /// ghostRanks and of the departures get anything: an implementation may carry the
-    /// messages between neighbour ranks only (the adapter's does: pstreamExchange).
+    /// messages between neighbour ranks only (the adapter's does: mpiExchange).
     virtual void exchangeBytes(const std::vector<std::vector<char>>& send,
                                std::vector<std::vector<char>>& received) = 0;
 };
