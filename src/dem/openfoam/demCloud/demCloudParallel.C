@@ -237,7 +237,9 @@ void Foam::demCloud::findDepartures
     }
     transfersSinceReport_ += label(tracking_.departures().size());
     tracking_.clearDepartures();
-    profile_.locateTime += runProfile::wallClock() - start;
+    const double elapsed = runProfile::wallClock() - start;
+    profile_.locateTime += elapsed;
+    profile_.locateInNeighbourSearch += elapsed;
 }
 
 

@@ -18,6 +18,7 @@
 Foam::runProfile::runProfile()
 :
     locateTime(0),
+    locateInNeighbourSearch(0),
     dragTime(0),
     sourceTime(0),
     analysisTime(0),
@@ -49,11 +50,15 @@ double Foam::runProfile::wallClock()
 void Foam::runProfile::write
 (
     const word& cloudName,
-    const pneuBend::dem::StepProfile& p,
+    const pneuBend::dem::StepProfile& core,
     const label gasSteps,
     const bool concurrent
 ) const
 {
+    // (decomposed: the departures' location ran inside the core's
+    // neighbour search; it is the cell location line's)
+    pneuBend::dem::StepProfile p = core;
+    p.neighbourSearch = std::max(p.neighbourSearch - locateInNeighbourSearch, 0.0);
     const scalar simulated = max(totalSimulatedTime, VSMALL);
     const scalar coupling = locateTime + dragTime + sourceTime;
     // The core counts the drag callback (locate + drag) in externalForces

@@ -59,6 +59,11 @@ public:
         //- Cell location of the particles (the drag callback's walk)
         scalar locateTime;
 
+        //- Of it, the decomposed run's departures (booking and location at
+        //  the core's departures callback), which the core times inside
+        //  its neighbour search: taken out of that line, counted once
+        scalar locateInNeighbourSearch;
+
         //- Gas velocity interpolation and drag law
         scalar dragTime;
 
