@@ -8,8 +8,10 @@ two cylinders meet on vertices of the cut ellipse, shared by both halves, so
 the surface is closed).  Around the pipe and along the bend neighbouring
 facets meet at kink angles <= stlKinkAngle (degrees; the chord deviation is
 r (1 - cos(a/2)), 0.24 um for the default a = 0.5 deg at D = 0.05 m); the straight pipes
-have facets axialCellSizeByD*D long.  Facet normals point out of the fluid
-(the fluid is the STL's solid).
+have facets axialCellSizeByD*D long, graded down next to a bend (ratio 1.2) to the
+bend's facet length on its centre line, so that the vertex normals a smoothed contact
+wall estimates there (`smoothing phong`) are not tilted by unequal facets.  Facet normals
+point out of the fluid (the fluid is the STL's solid).
 """
 
 import math
@@ -38,6 +40,16 @@ def _gridTriangles(points, centres):
             t[flip] = t[flip][:, [0, 2, 1]]
             tris.append(t)
     return np.concatenate(tris) if tris else np.zeros((0, 3, 3))
+
+
+def _gradedDistances(length, first, largest, ratio=1.2):
+    """Distances from 0 to `length`: steps from `first` growing by `ratio` up to
+    `largest` (scaled to end on `length`)."""
+    steps = []
+    while sum(steps) < length:
+        steps.append(min(largest, first * ratio ** len(steps)))
+    steps = np.array(steps) * (length / sum(steps))
+    return np.concatenate([[0.0], np.cumsum(steps)])
 
 
 def wallTriangles(g, kinkAngleDeg):
@@ -73,14 +85,16 @@ def wallTriangles(g, kinkAngleDeg):
         centres = np.stack([zero, y.mean(axis=1), zero], axis=-1)
         parts.append(_gridTriangles(pts, centres))
         return np.concatenate(parts)
-    # horizontal pipe: x from -Lh to 0
-    x = np.linspace(-g.Lh, 0.0, nH + 1)
-    pts = np.stack([np.repeat(x[:, None], nAround, 1), np.tile(r * c, (nH + 1, 1)),
-                    np.tile(r * s, (nH + 1, 1))], axis=-1)
+    # horizontal pipe: x from -Lh to 0 (graded to the bend's facets next to it)
+    nBend = int(math.ceil(90.0 / step))
+    bendFacet = 0.5 * math.pi * R / nBend
+    axialFacet = g.Lh / nH
+    x = -_gradedDistances(g.Lh, min(bendFacet, axialFacet), axialFacet)[::-1]
+    pts = np.stack([np.repeat(x[:, None], nAround, 1), np.tile(r * c, (len(x), 1)),
+                    np.tile(r * s, (len(x), 1))], axis=-1)
     centres = np.stack([x, 0 * x, 0 * x], axis=-1)
     parts.append(_gridTriangles(pts, centres))
     # torus section: centre line (R sin t, R - R cos t, 0), inward normal (-sin t, cos t, 0)
-    nBend = int(math.ceil(90.0 / step))
     t = 0.5 * math.pi * np.arange(nBend + 1) / nBend
     centre = np.stack([R * np.sin(t), R - R * np.cos(t), 0 * t], axis=-1)
     inward = np.stack([-np.sin(t), np.cos(t), 0 * t], axis=-1)
@@ -90,9 +104,9 @@ def wallTriangles(g, kinkAngleDeg):
     parts.append(_gridTriangles(pts, centre))
     # vertical pipe: y from R to R + Lv, at x = R + r (-cos) (continuing the
     # torus exit's orientation: inward (-1, 0, 0))
-    y = np.linspace(R, R + g.Lv, nV + 1)
-    pts = np.stack([np.tile(R - r * c, (nV + 1, 1)), np.repeat(y[:, None], nAround, 1),
-                    np.tile(r * s, (nV + 1, 1))], axis=-1)
+    y = R + _gradedDistances(g.Lv, min(bendFacet, g.Lv / nV), g.Lv / nV)
+    pts = np.stack([np.tile(R - r * c, (len(y), 1)), np.repeat(y[:, None], nAround, 1),
+                    np.tile(r * s, (len(y), 1))], axis=-1)
     centres = np.stack([R + 0 * y, y, 0 * y], axis=-1)
     parts.append(_gridTriangles(pts, centres))
     return np.concatenate(parts)

@@ -56,10 +56,15 @@ void DEMSystem::useBendPipeSurface(const BendPipeGeometry& geometry)
     wallsChanged();
 }
 
-void DEMSystem::useTriangulatedSurface()
+void DEMSystem::useTriangulatedSurface(double smoothingFeatureAngleDegrees)
 {
     if (triangulatedSurface_.facetCount() == 0) {
         throw InvalidParameter("wallSurface", "the triangulated surface has no facets");
+    }
+    if (smoothingFeatureAngleDegrees != 0.0) {
+        smoothedFacets_.build(triangulatedSurface_, smoothingFeatureAngleDegrees);
+    } else {
+        smoothedFacets_ = SmoothedFacets{};
     }
     bendPipe_.reset();
     wallSurfaceKind_ = WallSurfaceKind::triangulated;
@@ -157,7 +162,10 @@ double DEMSystem::maxParticleRadius() const
 
 void DEMSystem::ensureWallGrid(double maxRadius)
 {
-    const double reach = maxRadius + settings_.skin;
+    // (smoothed facets: the candidate rows reach further by their margin)
+    wallContacts_.setSmoothedFacets(
+        wallSurfaceKind_ == WallSurfaceKind::triangulated && smoothedFacets_.built() ? &smoothedFacets_ : nullptr);
+    const double reach = maxRadius + settings_.skin + wallContacts_.reachMargin();
     if (!hasContactWall() && walls_.facetCount() == 0) return;
     const bool gridsBuilt = (walls_.facetCount() == 0 || walls_.hasSearchGrid()) &&
                             (contactFacets().facetCount() == 0 || contactFacets().hasSearchGrid());
@@ -191,7 +199,9 @@ bool DEMSystem::clearOfWalls(const Vec3& centre, double radius) const
     if (bendPipe_) return bendPipe_->distanceToWall(centre) >= radius;
     const WallMesh& facets = contactFacets();
     if (!facets.hasSearchGrid()) return true;
-    return facets.insideSearchBox(centre) && !(facets.distanceToNearestFacet(centre, radius) < radius);
+    // (smoothed facets: their surface lies within its largest height of them)
+    const double clearance = radius + (smoothedFacets_.built() ? smoothedFacets_.maxHeightBound() : 0.0);
+    return facets.insideSearchBox(centre) && !(facets.distanceToNearestFacet(centre, clearance) < clearance);
 }
 
 void DEMSystem::prepare()
@@ -538,8 +548,13 @@ void DEMSystem::beginOuterStep(double dt, std::size_t subSteps)
     // Decomposed: the bounds over all processes (collective) and the other domains
     RemoteParticles remote;
     if (decomposition_) remote = remoteParticles();
+    // (smoothed facets: a free particle's clearance from the facets adds their surface's height)
+    MultiRateSettings multiRate = settings_.multiRate;
+    if (wallSurfaceKind_ == WallSurfaceKind::triangulated && smoothedFacets_.built()) {
+        multiRate.margin += smoothedFacets_.maxHeightBound();
+    }
     freeFlightCount_ = freeFlightClassifier_.classify(particles_, inContactBuffer_, freeFlightWalls_, injectionZones_,
-                                                      settings_.gravity, outerStep, settings_.multiRate,
+                                                      settings_.gravity, outerStep, multiRate,
                                                       bendPipe_.get(), decomposition_ ? &remote : nullptr);
     if (freeFlightCount_ == 0) return;
 

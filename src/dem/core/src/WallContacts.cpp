@@ -43,7 +43,7 @@ void WallContacts::buildCandidates(const WallMesh& walls, const ParticleStore& p
     candidates_.clear();
     for (std::size_t i = 0; i < rows; ++i) {
         candidateStart_[i] = static_cast<std::uint32_t>(candidates_.size());
-        addCandidates(walls, smooth_, particles, skin, i, candidates_);
+        addCandidates(walls, smooth_, particles, skin + reachMargin_, i, candidates_);
     }
     candidateStart_[rows] = static_cast<std::uint32_t>(candidates_.size());
 }
@@ -56,7 +56,7 @@ void WallContacts::buildCandidatesAmong(const WallMesh& walls, const ParticleSto
     std::size_t row = 0;  // a particle not in the list owns an empty row
     for (const std::uint32_t i : active) {
         while (row <= i) candidateStart_[row++] = static_cast<std::uint32_t>(candidates_.size());
-        addCandidates(walls, smooth_, particles, skin, i, candidates_);
+        addCandidates(walls, smooth_, particles, skin + reachMargin_, i, candidates_);
     }
     while (row <= rows) candidateStart_[row++] = static_cast<std::uint32_t>(candidates_.size());
 }
@@ -64,7 +64,7 @@ void WallContacts::buildCandidatesAmong(const WallMesh& walls, const ParticleSto
 void WallContacts::appendCandidates(const WallMesh& walls, const ParticleStore& particles, double skin,
                                     std::size_t index)
 {
-    addCandidates(walls, smooth_, particles, skin, index, candidates_);
+    addCandidates(walls, smooth_, particles, skin + reachMargin_, index, candidates_);
     candidateStart_.push_back(static_cast<std::uint32_t>(candidates_.size()));
 }
 

@@ -159,8 +159,12 @@ public:
     void useBendPipeSurface(const BendPipeGeometry& geometry);
     /// A triangulated contact wall (add its facets to triangulatedSurface(), then call
     /// useTriangulatedSurface()); walls()' faces carry the wear as with the bend pipe.
+    /// smoothingFeatureAngleDegrees > 0: the contacts are with the facets' smooth
+    /// interpolation (SmoothedFacets.hpp: feature angle in (0, 90]), 0: the flat facets.
     WallMesh& triangulatedSurface() { return triangulatedSurface_; }
-    void useTriangulatedSurface();
+    void useTriangulatedSurface(double smoothingFeatureAngleDegrees = 0.0);
+    /// The smooth interpolation of the triangulated wall (built() false when flat).
+    const SmoothedFacets& smoothedFacets() const { return smoothedFacets_; }
     WallSurfaceKind wallSurfaceKind() const { return wallSurfaceKind_; }
     /// The exact bend pipe (nullptr unless wallSurfaceKind() is bendPipe).
     const BendPipeSurface* bendPipeSurface() const { return bendPipe_.get(); }
@@ -391,6 +395,7 @@ private:
     MaterialPairTable materials_;
     WallMesh walls_;
     WallMesh triangulatedSurface_;
+    SmoothedFacets smoothedFacets_;
     std::unique_ptr<BendPipeSurface> bendPipe_;
     WallSurfaceKind wallSurfaceKind_ = WallSurfaceKind::wallFaces;
     std::vector<int> patchWallMaterial_;

@@ -21,6 +21,15 @@
 //      material the facet's wall material, the lever r - overlap; recorded by the
 //      ContactRecorder (statistics and the wear of the deepest facet's face).
 //
+// Smoothed facets (setSmoothedFacets: a triangulated surface's smooth interpolation,
+// SmoothedFacets.hpp): in step 2 a facet gives the smooth surface's wall point where the
+// centre projects into it along the interpolated normals (a face candidate: overlap
+// r - d, the interpolated normal; none when d >= r even if the flat facet is nearer) and
+// its flat closest point elsewhere, which counts only when no smooth candidate lies within
+// the merge angle of it (a feature edge, an open rim); a centre behind the smooth surface
+// has penetrated it. The screen of step 2 and the candidate rows reach 4x the smooth
+// surface's largest height beyond the facets further (reachMargin()).
+//
 // With a smooth surface (setSmoothSurface: the exact bend pipe, BendPipeSurface.hpp) the
 // facets take no part in the contacts: a particle's candidate row holds one entry when the
 // surface is within r + skin of its reference position; per step the surface gives its
@@ -39,6 +48,7 @@
 #include "pneuBendDEM/ContactRecorder.hpp"
 #include "pneuBendDEM/MaterialPairTable.hpp"
 #include "pneuBendDEM/ParticleStore.hpp"
+#include "pneuBendDEM/SmoothedFacets.hpp"
 #include "pneuBendDEM/SubSteppedParticles.hpp"
 #include "pneuBendDEM/WallMesh.hpp"
 
@@ -66,6 +76,16 @@ public:
     /// surface must outlive the contacts.
     void setSmoothSurface(const BendPipeSurface* surface) { smooth_ = surface; }
     bool usesSmoothSurface() const { return smooth_ != nullptr; }
+    /// Contacts with the smooth interpolation of the facets (built from the contact
+    /// facets; nullptr: the flat facets); it must outlive the contacts.
+    void setSmoothedFacets(const SmoothedFacets* smoothed)
+    {
+        smoothed_ = smoothed;
+        reachMargin_ = smoothed ? 4.0 * smoothed->maxHeightBound() : 0.0;
+    }
+    /// The distance beyond r + skin the candidate rows reach (4x the smoothed facets'
+    /// largest height, the screen of step 2; 0 for flat facets) [m].
+    double reachMargin() const { return reachMargin_; }
     /// Records the wear on the faces of `faces` nearest each contact point (its search grid
     /// built); nullptr: on the contact facets' own faces.
     void setWearFaces(const WallMesh* faces) { wearFaces_ = faces; }
@@ -151,6 +171,7 @@ private:
         double overlap;
         int facet;
         bool faceInterior;  // closest point inside the facet (a face contact, not edge/vertex)
+        bool flatFallback;  // smoothed facets: the flat facet where the smooth point is not on it
     };
     struct Cluster {
         Vec3 firstNormal;
@@ -171,6 +192,8 @@ private:
     double cosMergeAngle_;
     bool clipNormalForce_;
     const BendPipeSurface* smooth_ = nullptr;
+    const SmoothedFacets* smoothed_ = nullptr;
+    double reachMargin_ = 0.0;
     const WallMesh* wearFaces_ = nullptr;
     int smoothPatch_ = 0;
     int smoothWallMaterial_ = 0;
@@ -188,6 +211,11 @@ inline bool WallContacts::findCandidates(const WallMesh& walls, std::uint32_t be
 {
     const double radiusSquared = radius * radius;
     candidateCount = 0;
+    // smoothed facets: the normals where the centre projects onto the smooth surface
+    constexpr int maxCovering = 8;
+    Vec3 covering[maxCovering];
+    int coveringCount = 0;
+    bool anyFallback = false;
     for (std::uint32_t k = begin; k < end && candidateCount < maxCandidatesPerParticle; ++k) {
         const int facetIndex = static_cast<int>(candidates_[k]);
         const WallFacet& facet = walls.facet(static_cast<std::size_t>(facetIndex));
@@ -195,18 +223,59 @@ inline bool WallContacts::findCandidates(const WallMesh& walls, std::uint32_t be
         const Vec3 closest = closestPointOnTriangle(x, facet.vertexA, facet.vertexB, facet.vertexC, feature);
         const Vec3 offset = x - closest;
         const double distanceSquared = offset.squaredNorm();
-        if (distanceSquared >= radiusSquared) continue;
+        if (smoothed_) {
+            // The smooth surface lies within heightBound of the facet (d >= flat distance -
+            // bound); the screen is wider, so that the facets on which the centre projects are
+            // known wherever a flat neighbour touches.
+            const double reach = radius + 4.0 * smoothed_->heightBound(static_cast<std::size_t>(facetIndex));
+            if (distanceSquared >= reach * reach) continue;
+        } else if (distanceSquared >= radiusSquared) {
+            continue;
+        }
         // Penetrated: the centre is behind the facet's plane within its footprint (the
         // offset from the closest point is anti-parallel to the inward normal; at a
         // genuine convex edge the offset is oblique and this does not trigger).
         const double normalOffset = offset.dot(facet.inwardNormal);
         if (normalOffset < 0.0 && normalOffset * normalOffset > (1.0 - 1e-6) * distanceSquared) return false;
+        if (smoothed_) {
+            SmoothWallPoint point;
+            if (smoothed_->wallPoint(static_cast<std::size_t>(facetIndex), facet, x, point)) {
+                if (point.distance < 0.0) return false;  // behind the smooth surface
+                if (coveringCount < maxCovering) covering[coveringCount++] = point.inwardNormal;
+                if (point.distance >= radius) continue;
+                Candidate& candidate = candidates[candidateCount++];
+                candidate.normal = point.inwardNormal;
+                candidate.overlap = radius - point.distance;
+                candidate.facet = facetIndex;
+                candidate.faceInterior = true;
+                candidate.flatFallback = false;
+                continue;
+            }
+            if (distanceSquared >= radiusSquared) continue;
+            anyFallback = true;
+        }
         const double distance = std::sqrt(distanceSquared);
         Candidate& candidate = candidates[candidateCount++];
         candidate.normal = distance > 1e-12 * radius ? Vec3(offset / distance) : facet.inwardNormal;
         candidate.overlap = radius - distance;
         candidate.facet = facetIndex;
         candidate.faceInterior = feature == FacetFeature::interior;
+        candidate.flatFallback = smoothed_ != nullptr;
+    }
+    if (anyFallback && coveringCount > 0) {
+        // A flat facet where the centre projects onto the smooth surface within the merge
+        // angle is that surface seen flat (touching or not): drop it.
+        int kept = 0;
+        for (int c = 0; c < candidateCount; ++c) {
+            bool covered = false;
+            if (candidates[c].flatFallback) {
+                for (int s = 0; s < coveringCount && !covered; ++s) {
+                    covered = covering[s].dot(candidates[c].normal) > cosMergeAngle_;
+                }
+            }
+            if (!covered) candidates[kept++] = candidates[c];
+        }
+        candidateCount = kept;
     }
     return true;
 }
