@@ -30,7 +30,7 @@ def stats(values):
     return mean, spread
 
 
-order = ["exact", "stl1", "stl05", "mesh1", "mesh2"]
+order = ["exact", "stl1", "stl05", "stl2s", "stl1s", "stl05s", "mesh1", "mesh2"]
 surfaces = [s for s in order if any(k[0] == s for k in data)]
 for half in ("lower", "upper"):
     print("\nbend half %s: mean +- seed spread of the mean (difference from exact / combined spread)" % half)

@@ -5,7 +5,8 @@
 // sub-steps (the gas step 1e-4 s). No gas solve: the gas is prescribed, so the comparison
 // isolates the wall. The wall the particles collide with:
 //   --surface exact             the exact pipe (BendPipeSurface.hpp)
-//   --surface stl FILE          an STL (pneuBendMesh -stl)
+//   --surface stl FILE          an STL (pneuBendMesh -stl), flat facets; with --smoothing A
+//                               their smooth interpolation (feature angle A deg, SmoothedFacets.hpp)
 //   --surface polyMesh DIR      the wall patch of an ascii polyMesh (constant/polyMesh)
 // Output (one line per bend half, lower 0-45 deg and upper 45-90 deg by the contact point's
 // bend angle, over the measuring window): pw and pp onsets per second, mean simultaneous pw
@@ -83,8 +84,10 @@ int main(int argc, char** argv)
             const std::string file = option(argc, argv, "--surface", "", 2);
             const SurfaceMesh stl = readStl(file, "--surface stl");
             dem.triangulatedSurface().addSurface(stl.points, stl.faces, stl.facePatch, true);
-            dem.useTriangulatedSurface();
-            description = file + ": " + std::to_string(stl.faces.size()) + " triangles";
+            const double smoothing = std::stod(option(argc, argv, "--smoothing", "0"));
+            dem.useTriangulatedSurface(smoothing);
+            description = file + ": " + std::to_string(stl.faces.size()) + " triangles" +
+                          (smoothing > 0.0 ? ", smoothed (feature angle " + std::to_string(smoothing) + " deg)" : "");
         } else if (surface == "polyMesh") {
             const std::string dir = option(argc, argv, "--surface", "", 2);
             const pneuBendTest::FoamPatchSurface wall = pneuBendTest::readFoamPatch(dir, "wall");

@@ -9,11 +9,14 @@
 #     particle is lost, and the wear fields on the CFD wall faces take the
 #     bend's impacts (the contacts are mapped to the nearest wall face);
 #   - the coarse verification case B (mitre) with `wallSurface triSurface` on
-#     the STL that `pneuBendMesh -stl` writes (2 deg kinks) to 0.1 s: the log
-#     names the STL and its triangles, no particle is lost, and the wear fields
-#     take impacts;
+#     the STL that `pneuBendMesh -stl` writes (2 deg kinks) to 0.1 s, smoothed
+#     (the default) and flat (smoothing none): the log names the STL, its
+#     triangles and, smoothed, the welding's counts (the mitre's cut is a
+#     feature edge, kept sharp; no non-manifold edge), no particle is lost, and
+#     the wear fields take impacts;
 #   - bad input stops with a message naming the dictionary, the entry and the
-#     allowed values: an unknown wallSurface, a missing STL file, and a
+#     allowed values: an unknown wallSurface, a missing STL file, a smoothing
+#     that is not phong or none, a featureAngle outside (0, 90], and a
 #     bendGeometryDict whose pipe is not the mesh's (D 0.06 instead of 0.05).
 #------------------------------------------------------------------------------
 . "$PNEUBEND_DIR/tests/cases/coupled_functions"
@@ -105,8 +108,19 @@ foamDictionary -entry writeFormat -set ascii system/controlDict > /dev/null
     || { fail "pneuBendMesh -stl"; cat log.stl; }
 foamDictionary -entry wallSurface -set triSurface constant/cloudProperties > /dev/null
 foamDictionary -entry triSurfaceCoeffs -set "{ file pipeWall.stl; }" constant/cloudProperties > /dev/null
-runWithWall "case B with wallSurface triSurface ($(tail -n 1 log.stl | cut -c1-80)...)" \
-    "DEM wall: [0-9]+ triangles of .*pipeWall.stl" "the STL" 0.1
+cp constant/cloudProperties constant/cloudProperties.good
+foamDictionary -entry triSurfaceCoeffs -set "{ file pipeWall.stl; smoothing round; }" constant/cloudProperties > /dev/null
+expectError "smoothing round" "Entry 'smoothing' in .*triSurfaceCoeffs.* = round is not one of the allowed values"
+foamDictionary -entry triSurfaceCoeffs -set "{ file pipeWall.stl; featureAngle 120; }" constant/cloudProperties > /dev/null
+expectError "featureAngle 120" "Entry 'featureAngle' in .*triSurfaceCoeffs.* = 120 is outside the allowed range \\(0, 90\\]"
+cp constant/cloudProperties.good constant/cloudProperties
+runWithWall "case B with wallSurface triSurface, smoothed ($(tail -n 1 log.stl | cut -c1-80)...)" \
+    "DEM wall: [0-9]+ triangles of .*pipeWall.stl.?, smoothed \(phong, feature angle 30 deg: [0-9]+ vertices, [1-9][0-9]* feature edges, [0-9]+ open edges, 0 non-manifold edges" \
+    "the STL, smoothed, its cut a feature edge" 0.1
+rm -rf 0.05 0.1
+foamDictionary -entry triSurfaceCoeffs -set "{ file pipeWall.stl; smoothing none; }" constant/cloudProperties > /dev/null
+runWithWall "case B with wallSurface triSurface, flat facets" \
+    "DEM wall: [0-9]+ triangles of .*pipeWall.stl.?, flat facets" "the STL, flat" 0.1
 cd ..
 
 [ "$failures" = 0 ] || { echo "$failures failure(s)"; exit 1; }

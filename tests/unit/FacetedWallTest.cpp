@@ -273,6 +273,36 @@ TEST(FacetedWall, MitreOuterCornerGivesTwoContacts)
     EXPECT_EQ(dem->massAccount().lostCount, 0u);
 }
 
+// The same corner on the smoothed facets (wallSurface triSurface, smoothing phong,
+// feature angle 30 deg): the cut, where the pipes' facets meet at up to 90 deg, is a
+// feature edge and stays sharp (the welding finds feature edges along it and joins the
+// two halves' points there: the only open edges are the two rims), so the particle still
+// has two contacts in the corner.
+TEST(FacetedWall, MitreOuterCornerStaysSharpWhenSmoothed)
+{
+    std::unique_ptr<DEMSystem> dem(makeSystem(Vec3::Zero()));
+    const double pipeRadius = 0.025;
+    const SurfaceMesh mitre = mitreBend(pipeRadius, 0.06, 40, 6);
+    dem->triangulatedSurface().addSurface(mitre.points, mitre.faces, mitre.facePatch, true);
+    dem->useTriangulatedSurface(30.0);
+    EXPECT_GT(dem->smoothedFacets().featureEdgeCount(), 10u);
+    EXPECT_EQ(dem->smoothedFacets().openEdgeCount(), 2u * 40u);
+    EXPECT_EQ(dem->smoothedFacets().nonManifoldEdgeCount(), 0u);
+    ParticleInit p;
+    p.radius = radius;
+    const double inset = pipeRadius * std::cos(pi / 40) - radius - 2e-4;
+    p.position = Vec3(inset, -inset, 0);
+    p.velocity = Vec3(0.5, -0.5, 0);
+    dem->addParticle(p);
+    int maxContacts = 0;
+    for (int k = 0; k < 3000; ++k) {
+        dem->step(1e-6);
+        maxContacts = std::max<int>(maxContacts, dem->wallContactCount()[0]);
+    }
+    EXPECT_EQ(maxContacts, 2);
+    EXPECT_EQ(dem->massAccount().lostCount, 0u);
+}
+
 // A particle whose centre crosses a wall face within one step (absurd speed) is
 // detected, removed and counted as lost; the mass account still balances and
 // checkState reports it.

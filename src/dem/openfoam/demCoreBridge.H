@@ -266,13 +266,26 @@ public:
         );
 
         //- The contact wall: the triangles of an STL file (ASCII or binary)
-        //  whose normals point out of the fluid (or into it); the wall faces
+        //  whose normals point out of the fluid (or into it), smoothed with
+        //  this feature angle [deg] (0: the flat facets); the wall faces
         //  then only carry the wear. Returns the number of triangles
         std::size_t useTriangulatedSurface
         (
             const std::string& stlFile,
-            bool normalsPointOutOfFluid
+            bool normalsPointOutOfFluid,
+            double smoothingFeatureAngle
         );
+
+        //- What the smoothing's welding found (useTriangulatedSurface with
+        //  a feature angle): vertices, open, feature and non-manifold
+        //  edges, and the smooth surface's largest height over the facets [m]
+        struct SmoothedSurfaceReport
+        {
+            std::size_t vertices = 0, openEdges = 0, featureEdges = 0,
+                nonManifoldEdges = 0;
+            double maxHeight = 0;
+        };
+        SmoothedSurfaceReport smoothedSurfaceReport() const;
 
         //- Wall contacts whose point had no wall face within the search
         //  reach (their wear is not recorded)

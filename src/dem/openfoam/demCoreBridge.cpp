@@ -241,7 +241,8 @@ double DEMCore::useBendPipeSurface
 std::size_t DEMCore::useTriangulatedSurface
 (
     const std::string& stlFile,
-    bool normalsPointOutOfFluid
+    bool normalsPointOutOfFluid,
+    double smoothingFeatureAngle
 )
 {
     return guarded([&]() {
@@ -250,9 +251,22 @@ std::size_t DEMCore::useTriangulatedSurface
         (
             surface.points, surface.faces, surface.facePatch, normalsPointOutOfFluid
         );
-        impl_->system.useTriangulatedSurface();
+        impl_->system.useTriangulatedSurface(smoothingFeatureAngle);
         return surface.faces.size();
     });
+}
+
+
+DEMCore::SmoothedSurfaceReport DEMCore::smoothedSurfaceReport() const
+{
+    const dem::SmoothedFacets& smoothed = impl_->system.smoothedFacets();
+    SmoothedSurfaceReport report;
+    report.vertices = smoothed.vertexCount();
+    report.openEdges = smoothed.openEdgeCount();
+    report.featureEdges = smoothed.featureEdgeCount();
+    report.nonManifoldEdges = smoothed.nonManifoldEdgeCount();
+    report.maxHeight = smoothed.maxHeightBound();
+    return report;
 }
 
 

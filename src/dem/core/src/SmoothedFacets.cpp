@@ -131,8 +131,21 @@ void SmoothedFacets::build(const WallMesh& walls, double featureAngleDegrees)
                 bound = std::max(bound, std::abs((vertexOf(facet, j) - vertexOf(facet, i)).dot(corners_[f].normal[i])));
             }
         }
-        heightBound_[f] = shapeFactor * bound;
+        heightBound_[f] = bound / 3.0;
         maxHeightBound_ = std::max(maxHeightBound_, heightBound_[f]);
+    }
+    screenMargin_.assign(n, 0.0);
+    maxScreenMargin_ = 0.0;
+    for (std::size_t f = 0; f < n; ++f) {
+        double largest = heightBound_[f];
+        for (int c = 0; c < 3; ++c) {
+            const std::uint32_t v = cornerVertex[3 * f + static_cast<std::size_t>(c)];
+            for (std::uint32_t k = start[v]; k < start[v + 1]; ++k) {
+                largest = std::max(largest, heightBound_[cornersOf[k] / 3]);
+            }
+        }
+        screenMargin_[f] = screenFactor * largest;
+        maxScreenMargin_ = std::max(maxScreenMargin_, screenMargin_[f]);
     }
 
     // Edges: open, feature, non-manifold (diagnostics).

@@ -23,15 +23,28 @@ void WallContacts::setFacetMaterials(const WallMesh& walls, const std::vector<in
 }
 
 namespace {
-void addCandidates(const WallMesh& walls, const BendPipeSurface* smooth, const ParticleStore& particles, double skin,
-                   std::size_t index, std::vector<std::uint32_t>& candidates)
+void addCandidates(const WallMesh& walls, const BendPipeSurface* smooth, const SmoothedFacets* smoothed,
+                   const ParticleStore& particles, double skin, std::size_t index,
+                   std::vector<std::uint32_t>& candidates)
 {
+    const Vec3& x = particles.referencePosition[index];
+    const double radius = particles.radius[index];
     if (smooth) {  // one entry: the surface is within reach (or the centre behind it)
-        if (smooth->distanceToWall(particles.referencePosition[index]) < particles.radius[index] + skin) {
-            candidates.push_back(0);
-        }
+        if (smooth->distanceToWall(x) < radius + skin) candidates.push_back(0);
     } else if (walls.hasSearchGrid()) {
-        walls.candidateFacets(particles.referencePosition[index], particles.radius[index] + skin, candidates);
+        if (!smoothed) {
+            walls.candidateFacets(x, radius + skin, candidates);
+            return;
+        }
+        // smoothed facets: within the largest reach, then each within its own
+        const std::size_t first = candidates.size();
+        walls.candidateFacets(x, radius + skin + smoothed->maxScreenMargin(), candidates);
+        std::size_t kept = first;
+        for (std::size_t k = first; k < candidates.size(); ++k) {
+            const double reach = radius + skin + smoothed->screenMargin(candidates[k]);
+            if (walls.squaredDistanceToFacet(candidates[k], x) < reach * reach) candidates[kept++] = candidates[k];
+        }
+        candidates.resize(kept);
     }
 }
 } // namespace
@@ -43,7 +56,7 @@ void WallContacts::buildCandidates(const WallMesh& walls, const ParticleStore& p
     candidates_.clear();
     for (std::size_t i = 0; i < rows; ++i) {
         candidateStart_[i] = static_cast<std::uint32_t>(candidates_.size());
-        addCandidates(walls, smooth_, particles, skin + reachMargin_, i, candidates_);
+        addCandidates(walls, smooth_, smoothed_, particles, skin, i, candidates_);
     }
     candidateStart_[rows] = static_cast<std::uint32_t>(candidates_.size());
 }
@@ -56,7 +69,7 @@ void WallContacts::buildCandidatesAmong(const WallMesh& walls, const ParticleSto
     std::size_t row = 0;  // a particle not in the list owns an empty row
     for (const std::uint32_t i : active) {
         while (row <= i) candidateStart_[row++] = static_cast<std::uint32_t>(candidates_.size());
-        addCandidates(walls, smooth_, particles, skin + reachMargin_, i, candidates_);
+        addCandidates(walls, smooth_, smoothed_, particles, skin, i, candidates_);
     }
     while (row <= rows) candidateStart_[row++] = static_cast<std::uint32_t>(candidates_.size());
 }
@@ -64,7 +77,7 @@ void WallContacts::buildCandidatesAmong(const WallMesh& walls, const ParticleSto
 void WallContacts::appendCandidates(const WallMesh& walls, const ParticleStore& particles, double skin,
                                     std::size_t index)
 {
-    addCandidates(walls, smooth_, particles, skin + reachMargin_, index, candidates_);
+    addCandidates(walls, smooth_, smoothed_, particles, skin, index, candidates_);
     candidateStart_.push_back(static_cast<std::uint32_t>(candidates_.size()));
 }
 

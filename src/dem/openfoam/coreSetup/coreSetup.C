@@ -625,7 +625,10 @@ Foam::word Foam::coreSetup::addWallSurface
     else if (kind == "triSurface")
     {
         const dictionary& coeffs = dict.subDict("triSurfaceCoeffs");
-        checkKeywords(coeffs, wordList({"file", "normals"}));
+        checkKeywords
+        (
+            coeffs, wordList({"file", "normals", "smoothing", "featureAngle"})
+        );
         fileName file(coeffs.get<fileName>("file"));
         file.expand();
         if (!file.isAbsolute())
@@ -648,10 +651,40 @@ Foam::word Foam::coreSetup::addWallSurface
             (
                 coeffs, "normals", wordList({"outOfFluid", "intoFluid"})
             ) == "outOfFluid";
+        // (phong: the facets' smooth interpolation, SmoothedFacets.hpp; the
+        // feature angle keeps sharper edges sharp)
+        const bool smooth =
+            !coeffs.found("smoothing")
+         || readChoice
+            (
+                coeffs, "smoothing", wordList({"phong", "none"})
+            ) == "phong";
+        const scalar featureAngle =
+            coeffs.found("featureAngle")
+          ? readScalarInRange(coeffs, "featureAngle", 0, 90)
+          : 30.0;
         const std::size_t triangles =
-            core.useTriangulatedSurface(file, outOfFluid);
-        Info<< "DEM wall: " << triangles << " triangles of " << file
-            << "; the mesh wall faces carry the wear" << endl;
+            core.useTriangulatedSurface
+            (
+                file, outOfFluid, smooth ? featureAngle : 0.0
+            );
+        Info<< "DEM wall: " << triangles << " triangles of " << file;
+        if (smooth)
+        {
+            const auto report = core.smoothedSurfaceReport();
+            Info<< ", smoothed (phong, feature angle " << featureAngle
+                << " deg: " << report.vertices << " vertices, "
+                << report.featureEdges << " feature edges, "
+                << report.openEdges << " open edges, "
+                << report.nonManifoldEdges << " non-manifold edges; the"
+                << " surface up to " << report.maxHeight
+                << " m from the facets)";
+        }
+        else
+        {
+            Info<< ", flat facets";
+        }
+        Info<< "; the mesh wall faces carry the wear" << endl;
     }
     else
     {

@@ -14,8 +14,12 @@ Description
         (cylinders, torus section, the mitre's cut: pneuBendDEM/
         BendPipeSurface.hpp; the mesh's wall points must lie within 1e-3 D
         of it); triSurface the triangles of an STL file (e.g. written by
-        pneuBendMesh -stl). With either of the last two the wall faces still
-        carry the wear: each contact counts on the face nearest its point.
+        pneuBendMesh -stl), by default smoothed (smoothing phong: the facets'
+        smooth interpolation from their vertex normals, sharp where facets
+        meet at more than featureAngle: pneuBendDEM/SmoothedFacets.hpp), or
+        flat (smoothing none). With either of the last two the wall faces
+        still carry the wear: each contact counts on the face nearest its
+        point.
       - outlets: plane of each outlet patch; a particle whose centre crosses
         it is removed and counted as exited.
       - injection: random points of the inlet patch faces, by mass
@@ -69,7 +73,7 @@ Usage
     outlets         (outlet);
     wallPatches     (wall);
     wallSurface     meshFaces;    // or bendGeometry, triSurface
-    triSurfaceCoeffs { file pipeWall.stl; normals outOfFluid; }
+    triSurfaceCoeffs { file pipeWall.stl; normals outOfFluid; smoothing phong; featureAngle 30; }
     manualInjection "constant/bed.particles";
     \endverbatim
 
@@ -102,6 +106,8 @@ Usage
         wallSurface      | the particles' wall: meshFaces, bendGeometry (exact pipe of system/bendGeometryDict) or triSurface | no | meshFaces
         triSurfaceCoeffs/file | STL file (ASCII or binary), relative to constant/triSurface | with triSurface |
         triSurfaceCoeffs/normals | outOfFluid (the fluid is the STL's solid) or intoFluid | no | outOfFluid
+        triSurfaceCoeffs/smoothing | phong (the facets' smooth interpolation) or none (the flat facets) | no | phong
+        triSurfaceCoeffs/featureAngle | facets whose normals differ by more are not smoothed across their edge [deg], (0, 90] | no | 30
         manualInjection  | particle file                               | no  |
     \endtable
 

@@ -28,8 +28,12 @@
 //   accepted when the projection lies in the facet (barycentrics >= -1e-10); elsewhere the
 //     facet is flat (the contacts then use its closest point: a feature edge, an open rim).
 // A plane of facets is its own smooth surface (all normals equal, h = 0). The smooth
-// surface lies within heightBound(k) of facet k (1/2 max |(X_j - X_i) . n_i|), a margin the
-// contact search adds to its reach.
+// surface lies within heightBound(k) of facet k: with a_ij = (X_j - X_i) . n_i,
+// |h| <= 1/2 sum_(i != j) lambda_i lambda_j |a_ij| <= 1/3 max |a_ij|, and since the flat
+// distance is at most |x - P| = t |N|, d >= (flat distance) - heightBound. The contact
+// search screens facet k at r + screenMargin(k) = r + 4 x the largest heightBound of k and
+// the facets sharing a vertex with it (the facet the centre projects onto is found
+// wherever a neighbour touches flat).
 
 #include "pneuBendDEM/Types.hpp"
 
@@ -52,6 +56,8 @@ class SmoothedFacets {
 public:
     /// The Phong shape factor (1/2: a circle to second order).
     static constexpr double shapeFactor = 0.5;
+    /// screenMargin over the largest heightBound round a facet.
+    static constexpr double screenFactor = 4.0;
 
     /// Corner normals of every facet of `walls`; featureAngleDegrees in (0, 90] (facets
     /// whose normals differ by more are not smoothed across their edge). Throws
@@ -64,10 +70,14 @@ public:
     /// false when x projects outside the facet along the interpolated normals (or the
     /// projection does not converge: then the facet is taken flat).
     bool wallPoint(std::size_t index, const WallFacet& facet, const Vec3& x, SmoothWallPoint& point) const;
-    /// An upper bound of the smooth surface's distance from facet `index`'s plane [m].
+    /// An upper bound of the smooth surface's distance from facet `index` [m].
     double heightBound(std::size_t index) const { return heightBound_[index]; }
     /// The largest heightBound [m].
     double maxHeightBound() const { return maxHeightBound_; }
+    /// The distance beyond r at which the contacts screen facet `index` [m].
+    double screenMargin(std::size_t index) const { return screenMargin_[index]; }
+    /// The largest screenMargin [m].
+    double maxScreenMargin() const { return maxScreenMargin_; }
 
     // ---- what the welding found (diagnostics for the log) ----
     std::size_t vertexCount() const { return vertexCount_; }
@@ -83,8 +93,8 @@ private:
         Vec3 normal[3];
     };
     std::vector<CornerNormals> corners_;
-    std::vector<double> heightBound_;
-    double maxHeightBound_ = 0.0;
+    std::vector<double> heightBound_, screenMargin_;
+    double maxHeightBound_ = 0.0, maxScreenMargin_ = 0.0;
     double featureAngleDegrees_ = 0.0;
     std::size_t vertexCount_ = 0, openEdges_ = 0, featureEdges_ = 0, nonManifoldEdges_ = 0;
 };

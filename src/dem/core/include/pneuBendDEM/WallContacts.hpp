@@ -27,8 +27,8 @@
 // r - d, the interpolated normal; none when d >= r even if the flat facet is nearer) and
 // its flat closest point elsewhere, which counts only when no smooth candidate lies within
 // the merge angle of it (a feature edge, an open rim); a centre behind the smooth surface
-// has penetrated it. The screen of step 2 and the candidate rows reach 4x the smooth
-// surface's largest height beyond the facets further (reachMargin()).
+// has penetrated it. The screen of step 2 and the candidate rows reach each facet's
+// screen margin further (SmoothedFacets::screenMargin).
 //
 // With a smooth surface (setSmoothSurface: the exact bend pipe, BendPipeSurface.hpp) the
 // facets take no part in the contacts: a particle's candidate row holds one entry when the
@@ -81,10 +81,10 @@ public:
     void setSmoothedFacets(const SmoothedFacets* smoothed)
     {
         smoothed_ = smoothed;
-        reachMargin_ = smoothed ? 4.0 * smoothed->maxHeightBound() : 0.0;
+        reachMargin_ = smoothed ? smoothed->maxScreenMargin() : 0.0;
     }
-    /// The distance beyond r + skin the candidate rows reach (4x the smoothed facets'
-    /// largest height, the screen of step 2; 0 for flat facets) [m].
+    /// The distance beyond r + skin the candidate rows reach at most (the smoothed facets'
+    /// largest screen margin, SmoothedFacets.hpp; 0 for flat facets) [m].
     double reachMargin() const { return reachMargin_; }
     /// Records the wear on the faces of `faces` nearest each contact point (its search grid
     /// built); nullptr: on the contact facets' own faces.
@@ -225,9 +225,9 @@ inline bool WallContacts::findCandidates(const WallMesh& walls, std::uint32_t be
         const double distanceSquared = offset.squaredNorm();
         if (smoothed_) {
             // The smooth surface lies within heightBound of the facet (d >= flat distance -
-            // bound); the screen is wider, so that the facets on which the centre projects are
-            // known wherever a flat neighbour touches.
-            const double reach = radius + 4.0 * smoothed_->heightBound(static_cast<std::size_t>(facetIndex));
+            // bound); the screen is wider (screenMargin), so that the facets on which the
+            // centre projects are known wherever a flat neighbour touches.
+            const double reach = radius + smoothed_->screenMargin(static_cast<std::size_t>(facetIndex));
             if (distanceSquared >= reach * reach) continue;
         } else if (distanceSquared >= radiusSquared) {
             continue;
