@@ -310,18 +310,31 @@ TEST(SmoothedFacets, RestingOnTheBottomAtTheBendDoesNotCreep)
 }
 
 // 150 particles thrown about in a moving harmonic trap (the set-up of BendPipeSurfaceTest's
-// long run: towards the outer wall, the inner wall and the side, 8 m/s in random
-// directions, pair contacts, gravity) on the smoothed 2 deg STL until more than 1e6 wall
-// contacts (contact-steps): not one lost, none outside the exact pipe by more than the
-// smooth surface's distance from it (checked every 10 steps).
-TEST(SmoothedFacets, NoParticleLeavesTheSmoothedBendInAMillionWallContacts)
+// long run: towards the outer wall or corner, the inner wall or ridge and the side, 8 m/s
+// in random directions, pair contacts, gravity) on the smoothed STL of the R/D = 1 bend
+// (2 deg) and of the mitre (2 deg round, its cut sharp) until more than 1e6 wall contacts
+// (contact-steps): not one lost, none behind the exact pipe by more than 1 um (the
+// smooth surface's distance from it; checked every 10 steps).
+namespace {
+void noParticleLeavesTheSmoothedWall(double RbyD)
 {
-    auto dem = makeSystem(bendStl(2.0), 30.0, Vec3(0, -g, 0));
-    const BendPipeSurface exact(exactBend());
-    const Vec3 middle(bendRadius * std::sin(pi / 4), bendRadius - bendRadius * std::cos(pi / 4), 0);
+    BendPipeGeometry geometry = exactBend();
+    geometry.bendRadius = RbyD * 2.0 * pipeRadius;
+    SurfaceMesh surface;
+    if (RbyD > 0.0) {
+        surface = bendStl(2.0);
+    } else {
+        surface = mitreBend(pipeRadius, 0.1, 180, 40);
+        geometry.inletLength = geometry.outletLength = 0.1;
+    }
+    auto dem = makeSystem(surface, 30.0, Vec3(0, -g, 0));
+    const BendPipeSurface exact(geometry);
+    const double R = geometry.bendRadius;
+    const Vec3 middle = RbyD > 0.0 ? Vec3(R * std::sin(pi / 4), R - R * std::cos(pi / 4), 0) : Vec3::Zero();
     const Vec3 outward = Vec3(1, -1, 0).normalized();
-    const std::vector<Vec3> trapCentres{middle, middle + 1.5 * pipeRadius * outward,
-                                        middle - 1.5 * pipeRadius * outward, middle + Vec3(0, 0, 1.5 * pipeRadius)};
+    const double toWall = RbyD > 0.0 ? pipeRadius : std::sqrt(2.0) * pipeRadius;
+    const std::vector<Vec3> trapCentres{middle, middle + 1.5 * toWall * outward, middle - 1.5 * toWall * outward,
+                                        middle + Vec3(0, 0, 1.5 * pipeRadius)};
     Vec3 centre = middle;
     std::mt19937 random(11);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -356,7 +369,8 @@ TEST(SmoothedFacets, NoParticleLeavesTheSmoothedBendInAMillionWallContacts)
             }
         }
     }
-    std::cout << "smoothed 2 deg STL random run: " << step << " steps, " << wallContacts << " wall contacts, "
+    std::cout << "R/D = " << RbyD << ", smoothed 2 deg STL (" << dem->smoothedFacets().featureEdgeCount()
+              << " feature edges) random run: " << step << " steps, " << wallContacts << " wall contacts, "
               << dem->contactStatistics().regions.at(0).pwOnsets << " wall onsets, lost "
               << dem->massAccount().lostCount << ", outside " << outside << "\n";
     EXPECT_GE(wallContacts, 1000000u);
@@ -365,3 +379,7 @@ TEST(SmoothedFacets, NoParticleLeavesTheSmoothedBendInAMillionWallContacts)
     EXPECT_EQ(outside, 0);
     EXPECT_TRUE(dem->checkState().healthy) << dem->checkState().summary();
 }
+} // namespace
+
+TEST(SmoothedFacets, NoParticleLeavesTheSmoothedBendInAMillionWallContacts) { noParticleLeavesTheSmoothedWall(1.0); }
+TEST(SmoothedFacets, NoParticleLeavesTheSmoothedMitreInAMillionWallContacts) { noParticleLeavesTheSmoothedWall(0.0); }

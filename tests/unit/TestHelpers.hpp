@@ -83,6 +83,45 @@ inline SurfaceMesh boxSurface(const Vec3& lo, const Vec3& hi, int n)
     return box;
 }
 
+/// 90 degree mitre: a horizontal pipe (-L < x, axis y = z = 0) meeting a vertical pipe
+/// (axis x = z = 0, y < L) in the plane x + y = 0; nTheta facets, nAxial segments each.
+inline SurfaceMesh mitreBend(double pipeRadius, double length, int nTheta, int nAxial)
+{
+    SurfaceMesh mesh;
+    auto addPipe = [&](bool horizontal) {
+        const int base = static_cast<int>(mesh.points.size());
+        for (int k = 0; k <= nAxial; ++k) {
+            const double s = static_cast<double>(k) / nAxial;
+            for (int j = 0; j < nTheta; ++j) {
+                const double phi = 2.0 * pi * (j + 0.5) / nTheta;
+                const double c = pipeRadius * std::cos(phi), sn = pipeRadius * std::sin(phi);
+                if (horizontal) {  // point (x, c, sn), x from -L to -c (mitre)
+                    mesh.points.emplace_back(-length + s * (-c + length), c, sn);
+                } else {  // point (-c, y, sn), y from c (mitre) to L
+                    mesh.points.emplace_back(-c, c + s * (length - c), sn);
+                }
+            }
+        }
+        for (int k = 0; k < nAxial; ++k) {
+            for (int j = 0; j < nTheta; ++j) {
+                const int a = base + k * nTheta + j, b = base + k * nTheta + (j + 1) % nTheta;
+                std::vector<int> face{a, b, b + nTheta, a + nTheta};
+                // Orient outward: compare with the direction from the pipe axis.
+                const Vec3 centroid = 0.25 * (mesh.points[a] + mesh.points[b] + mesh.points[b + nTheta] +
+                                              mesh.points[a + nTheta]);
+                const Vec3 axisPoint = horizontal ? Vec3(centroid.x(), 0, 0) : Vec3(0, centroid.y(), 0);
+                const Vec3 normal = (mesh.points[b] - mesh.points[a]).cross(mesh.points[a + nTheta] - mesh.points[a]);
+                if (normal.dot(centroid - axisPoint) < 0.0) face = {a, a + nTheta, b + nTheta, b};
+                mesh.faces.push_back(face);
+                mesh.facePatch.push_back(horizontal ? 0 : 1);
+            }
+        }
+    };
+    addPipe(true);
+    addPipe(false);
+    return mesh;
+}
+
 inline void addSurface(DEMSystem& dem, const SurfaceMesh& mesh)
 {
     dem.walls().addSurface(mesh.points, mesh.faces, mesh.facePatch, true);
