@@ -14,6 +14,9 @@
 #     rounding's bound on each edge (4 x 6e-8 x |x| / the shorter edge of the
 #     two facets, ~0.01 deg), except along the mitre's cut (the mitre's own
 #     dihedral angles);
+#   - the straight pipes' facets next to the bend are as long as the bend's on
+#     its centre line and grow by at most 1.2x per row (the smoothed wall's
+#     vertex normals there, SmoothedFacets.hpp);
 #   - stlKinkAngle 0 and 20 stop naming bendGeometryDict and the range.
 #------------------------------------------------------------------------------
 . "$PNEUBEND_DIR/tests/cases/coupled_functions"
@@ -83,6 +86,20 @@ for e, ts in edges.items():
     excess = max(excess, angle - kink - rounding)
 check(excess <= 0.0, "largest kink between neighbouring facets %.4f deg (stlKinkAngle %g; beyond it plus the "
       "float32 bound: %.2g deg)" % (worst, kink, max(excess, 0.0)))
+if not g.mitre:
+    # The straight pipes' facets next to the bend are graded to the bend's on its centre
+    # line (the smoothed wall's vertex normals there): the rows of the horizontal pipe's
+    # vertices, x, step up from the bend by at most 1.2x each (plus the scaling to the length)
+    rows = np.unique(np.round(vertices[np.abs(vertices[:, 0]) < g.Lh + 1e-9][:, 0], 9))
+    rows = rows[rows <= 1e-9]
+    steps = np.diff(rows)[::-1]
+    bendFacet = 0.5 * np.pi * g.R / np.ceil(90.0 / (0.99 * kink))
+    largest = g.Lh / np.ceil(g.Lh / (g.axialCellSizeByD * g.D))
+    growth = (steps[1:] / steps[:-1]).max()
+    check(abs(steps[0] - min(bendFacet, largest)) <= 0.05 * bendFacet and growth <= 1.2 * 1.05
+          and steps.max() <= 1.05 * largest,
+          "the horizontal pipe's facets next to the bend %.3g mm (the bend's on its centre line %.3g mm), growing "
+          "by at most %.3f to %.3g mm" % (1e3 * steps[0], 1e3 * bendFacet, growth, 1e3 * steps.max()))
 sys.exit(0 if ok else 1)
 PYEOF
 done
