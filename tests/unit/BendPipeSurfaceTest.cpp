@@ -272,73 +272,24 @@ TEST(BendPipeWall, MitreOuterCornerHoldsTheParticleWithTwoContacts)
 }
 
 namespace {
-/// 150 particles in a harmonic trap (omega 300 rad/s) whose centre moves every 10000 steps
-/// from the bend's middle on the centre line to half a radius behind the outer wall
-/// (mitre: the outer corner), the inner wall (mitre: the inner ridge) and the side wall,
-/// pressing the particles onto it, velocities redrawn (8 m/s, random directions) every
-/// 5000 steps, particle-particle contacts on, gravity: they hit
-/// every part of the wall at all angles and are pressed onto it, until more than 1e6 wall
-/// contacts (contact-steps) have been evaluated. Not one particle may be lost or found
-/// outside the pipe (checked every 10 steps by the pipe's own definition, insidePipe).
+/// The long random run (TestHelpers.hpp: throwParticlesAtTheWall) on the exact pipe: not one
+/// particle may be lost or found outside the pipe (checked every 10 steps by the pipe's own
+/// definition, insidePipe).
 void noParticleLeavesThroughTheWall(double RbyD)
 {
     const BendPipeGeometry geometry = bendGeometry(RbyD);
-    const double R = geometry.bendRadius;
     auto dem = makeSystem(geometry, Vec3(0, -g, 0));
-    const Vec3 middle = RbyD > 0.0 ? Vec3(R * std::sin(pi / 4), R - R * std::cos(pi / 4), 0) : Vec3::Zero();
-    const Vec3 outward = Vec3(1, -1, 0).normalized();  // from the middle to the outer wall / corner
-    const double toWall = RbyD > 0.0 ? pipeRadius : std::sqrt(2.0) * pipeRadius;
-    const std::vector<Vec3> trapCentres{middle, middle + 1.5 * toWall * outward, middle - 1.5 * toWall * outward,
-                                        middle + Vec3(0, 0, 1.5 * pipeRadius)};
-    Vec3 centre = middle;
-    std::mt19937 random(11);
-    std::uniform_real_distribution<double> unit(-1.0, 1.0);
-    std::vector<ParticleInit> inits;
-    while (inits.size() < 150) {
-        ParticleInit p;
-        p.radius = radius;
-        p.position = centre + 0.02 * Vec3(unit(random), unit(random), unit(random));
-        if (!insidePipe(geometry, p.position) || BendPipeSurface(geometry).distanceToWall(p.position) < radius) continue;
-        bool free = true;
-        for (const ParticleInit& q : inits) free = free && (q.position - p.position).norm() > 2 * radius;
-        if (free) inits.push_back(p);
-    }
-    dem->addParticles(inits);
-    const double omegaSquared = 300.0 * 300.0;
-    dem->setExternalForceFunctor([&](const ParticleStore& particles, std::size_t i, double) {
-        return Vec3(-particles.mass[i] * omegaSquared * (particles.position[i] - centre));
-    });
-    std::uint64_t wallContacts = 0;
-    int outside = 0, maxContacts = 0;
-    int step = 0;
-    for (; step < 400000 && wallContacts < 1000000; ++step) {
-        if (step % 10000 == 0) centre = trapCentres[static_cast<std::size_t>(step / 10000) % trapCentres.size()];
-        if (step % 5000 == 0) {
-            for (std::size_t i = 0; i < dem->particles().ownedCount(); ++i) {
-                Vec3 direction(unit(random), unit(random), unit(random));
-                dem->particles().velocity[i] = 8.0 * direction.normalized();
-            }
-        }
-        dem->step(1e-6);
-        for (std::size_t i = 0; i < dem->particles().ownedCount(); ++i) {
-            wallContacts += dem->wallContactCount()[i];
-            maxContacts = std::max<int>(maxContacts, dem->wallContactCount()[i]);
-        }
-        if (step % 10 == 0) {
-            for (std::size_t i = 0; i < dem->particles().ownedCount(); ++i) {
-                if (!insidePipe(geometry, dem->particles().position[i])) ++outside;
-            }
-        }
-    }
+    const RandomWallRun run = throwParticlesAtTheWall(*dem, geometry, radius, 0.0,
+                                                      [&](const Vec3& x) { return !insidePipe(geometry, x); });
     const RegionContactTotals& totals = dem->contactStatistics().regions.at(0);
-    std::cout << "R/D = " << RbyD << " random run: " << step << " steps, " << wallContacts << " wall contacts, "
-              << totals.pwOnsets << " wall onsets (max approach speed " << totals.pwOnsetSpeedMax << " m/s), "
-              << totals.ppOnsets << " pair onsets, at most " << maxContacts << " wall contacts at once, lost "
-              << dem->massAccount().lostCount << ", outside " << outside << "\n";
-    EXPECT_GE(wallContacts, 1000000u);
+    std::cout << "R/D = " << RbyD << " random run: " << run.steps << " steps, " << run.wallContacts
+              << " wall contacts, " << totals.pwOnsets << " wall onsets (max approach speed " << totals.pwOnsetSpeedMax
+              << " m/s), " << totals.ppOnsets << " pair onsets, at most " << run.maxContacts
+              << " wall contacts at once, lost " << dem->massAccount().lostCount << ", outside " << run.outside << "\n";
+    EXPECT_GE(run.wallContacts, 1000000u);
     EXPECT_EQ(dem->massAccount().lostCount, 0u);
     EXPECT_EQ(dem->particles().ownedCount(), 150u);
-    EXPECT_EQ(outside, 0);
+    EXPECT_EQ(run.outside, 0);
     EXPECT_TRUE(dem->checkState().healthy) << dem->checkState().summary();
 }
 } // namespace

@@ -212,26 +212,34 @@ TEST(FacetedWall, TangentialHistorySurvivesFacetEdges)
     EXPECT_GT(travelled, 5 * 0.00025);
 }
 
-// Mitre bend of two faceted cylinders: a sphere driven into the outer (concave, 90 deg)
-// corner gets two contacts; nothing is lost.
-TEST(FacetedWall, MitreOuterCornerGivesTwoContacts)
+namespace {
+/// The most wall contacts of a sphere driven into the outer (concave, 90 deg) corner of the
+/// mitre of two faceted cylinders (40 round) over 3 ms; nothing may be lost.
+int mitreCornerContacts(DEMSystem& dem)
 {
-    std::unique_ptr<DEMSystem> dem(makeSystem(Vec3::Zero()));
     const double pipeRadius = 0.025;
-    addSurface(*dem, mitreBend(pipeRadius, 0.06, 40, 6));
     ParticleInit p;
     p.radius = radius;
     const double inset = pipeRadius * std::cos(pi / 40) - radius - 2e-4;
     p.position = Vec3(inset, -inset, 0);
     p.velocity = Vec3(0.5, -0.5, 0);
-    dem->addParticle(p);
+    dem.addParticle(p);
     int maxContacts = 0;
     for (int k = 0; k < 3000; ++k) {
-        dem->step(1e-6);
-        maxContacts = std::max<int>(maxContacts, dem->wallContactCount()[0]);
+        dem.step(1e-6);
+        maxContacts = std::max<int>(maxContacts, dem.wallContactCount()[0]);
     }
-    EXPECT_EQ(maxContacts, 2);
-    EXPECT_EQ(dem->massAccount().lostCount, 0u);
+    EXPECT_EQ(dem.massAccount().lostCount, 0u);
+    return maxContacts;
+}
+} // namespace
+
+// The mitre's outer corner on the CFD wall faces: two contacts.
+TEST(FacetedWall, MitreOuterCornerGivesTwoContacts)
+{
+    std::unique_ptr<DEMSystem> dem(makeSystem(Vec3::Zero()));
+    addSurface(*dem, mitreBend(0.025, 0.06, 40, 6));
+    EXPECT_EQ(mitreCornerContacts(*dem), 2);
 }
 
 // The same corner on the smoothed facets (wallSurface triSurface, smoothing phong,
@@ -242,26 +250,13 @@ TEST(FacetedWall, MitreOuterCornerGivesTwoContacts)
 TEST(FacetedWall, MitreOuterCornerStaysSharpWhenSmoothed)
 {
     std::unique_ptr<DEMSystem> dem(makeSystem(Vec3::Zero()));
-    const double pipeRadius = 0.025;
-    const SurfaceMesh mitre = mitreBend(pipeRadius, 0.06, 40, 6);
+    const SurfaceMesh mitre = mitreBend(0.025, 0.06, 40, 6);
     dem->triangulatedSurface().addSurface(mitre.points, mitre.faces, mitre.facePatch, true);
     dem->useTriangulatedSurface(30.0);
     EXPECT_GT(dem->smoothedFacets().featureEdgeCount(), 10u);
     EXPECT_EQ(dem->smoothedFacets().openEdgeCount(), 2u * 40u);
     EXPECT_EQ(dem->smoothedFacets().nonManifoldEdgeCount(), 0u);
-    ParticleInit p;
-    p.radius = radius;
-    const double inset = pipeRadius * std::cos(pi / 40) - radius - 2e-4;
-    p.position = Vec3(inset, -inset, 0);
-    p.velocity = Vec3(0.5, -0.5, 0);
-    dem->addParticle(p);
-    int maxContacts = 0;
-    for (int k = 0; k < 3000; ++k) {
-        dem->step(1e-6);
-        maxContacts = std::max<int>(maxContacts, dem->wallContactCount()[0]);
-    }
-    EXPECT_EQ(maxContacts, 2);
-    EXPECT_EQ(dem->massAccount().lostCount, 0u);
+    EXPECT_EQ(mitreCornerContacts(*dem), 2);
 }
 
 // A particle whose centre crosses a wall face within one step (absurd speed) is

@@ -309,12 +309,11 @@ TEST(SmoothedFacets, RestingOnTheBottomAtTheBendDoesNotCreep)
     }
 }
 
-// 150 particles thrown about in a moving harmonic trap (the set-up of BendPipeSurfaceTest's
-// long run: towards the outer wall or corner, the inner wall or ridge and the side, 8 m/s
-// in random directions, pair contacts, gravity) on the smoothed STL of the R/D = 1 bend
-// (2 deg) and of the mitre (2 deg round, its cut sharp) until more than 1e6 wall contacts
-// (contact-steps): not one lost, none behind the exact pipe by more than 1 um (the
-// smooth surface's distance from it; checked every 10 steps).
+// The long random run (TestHelpers.hpp: throwParticlesAtTheWall, 150 particles pressed onto
+// the outer wall or corner, the inner wall or ridge and the side at 8 m/s in random
+// directions, until more than 1e6 wall contacts) on the smoothed STL of the R/D = 1 bend
+// (2 deg) and of the mitre (2 deg round, its cut sharp): not one lost, none behind the exact
+// pipe by more than 1 um (the smooth surface's distance from it; checked every 10 steps).
 namespace {
 void noParticleLeavesTheSmoothedWall(double RbyD)
 {
@@ -325,58 +324,19 @@ void noParticleLeavesTheSmoothedWall(double RbyD)
         surface = bendStl(2.0);
     } else {
         surface = mitreBend(pipeRadius, 0.1, 180, 40);
-        geometry.inletLength = geometry.outletLength = 0.1;
     }
     auto dem = makeSystem(surface, 30.0, Vec3(0, -g, 0));
     const BendPipeSurface exact(geometry);
-    const double R = geometry.bendRadius;
-    const Vec3 middle = RbyD > 0.0 ? Vec3(R * std::sin(pi / 4), R - R * std::cos(pi / 4), 0) : Vec3::Zero();
-    const Vec3 outward = Vec3(1, -1, 0).normalized();
-    const double toWall = RbyD > 0.0 ? pipeRadius : std::sqrt(2.0) * pipeRadius;
-    const std::vector<Vec3> trapCentres{middle, middle + 1.5 * toWall * outward, middle - 1.5 * toWall * outward,
-                                        middle + Vec3(0, 0, 1.5 * pipeRadius)};
-    Vec3 centre = middle;
-    std::mt19937 random(11);
-    std::uniform_real_distribution<double> unit(-1.0, 1.0);
-    std::vector<ParticleInit> inits;
-    while (inits.size() < 150) {
-        ParticleInit p;
-        p.radius = radius;
-        p.position = centre + 0.02 * Vec3(unit(random), unit(random), unit(random));
-        if (exact.distanceToWall(p.position) < radius + 1e-4) continue;
-        bool free = true;
-        for (const ParticleInit& q : inits) free = free && (q.position - p.position).norm() > 2 * radius;
-        if (free) inits.push_back(p);
-    }
-    dem->addParticles(inits);
-    dem->setExternalForceFunctor([&](const ParticleStore& particles, std::size_t i, double) {
-        return Vec3(-particles.mass[i] * 300.0 * 300.0 * (particles.position[i] - centre));
-    });
-    std::uint64_t wallContacts = 0;
-    int outside = 0, step = 0;
-    for (; step < 400000 && wallContacts < 1000000; ++step) {
-        if (step % 10000 == 0) centre = trapCentres[static_cast<std::size_t>(step / 10000) % trapCentres.size()];
-        if (step % 5000 == 0) {
-            for (std::size_t i = 0; i < dem->particles().ownedCount(); ++i) {
-                dem->particles().velocity[i] = 8.0 * Vec3(unit(random), unit(random), unit(random)).normalized();
-            }
-        }
-        dem->step(1e-6);
-        for (std::size_t i = 0; i < dem->particles().ownedCount(); ++i) wallContacts += dem->wallContactCount()[i];
-        if (step % 10 == 0) {
-            for (std::size_t i = 0; i < dem->particles().ownedCount(); ++i) {
-                if (exact.distanceToWall(dem->particles().position[i]) < -1e-6) ++outside;
-            }
-        }
-    }
+    const RandomWallRun run = throwParticlesAtTheWall(
+        *dem, geometry, radius, 1e-4, [&](const Vec3& x) { return exact.distanceToWall(x) < -1e-6; });
     std::cout << "R/D = " << RbyD << ", smoothed 2 deg STL (" << dem->smoothedFacets().featureEdgeCount()
-              << " feature edges) random run: " << step << " steps, " << wallContacts << " wall contacts, "
+              << " feature edges) random run: " << run.steps << " steps, " << run.wallContacts << " wall contacts, "
               << dem->contactStatistics().regions.at(0).pwOnsets << " wall onsets, lost "
-              << dem->massAccount().lostCount << ", outside " << outside << "\n";
-    EXPECT_GE(wallContacts, 1000000u);
+              << dem->massAccount().lostCount << ", outside " << run.outside << "\n";
+    EXPECT_GE(run.wallContacts, 1000000u);
     EXPECT_EQ(dem->massAccount().lostCount, 0u);
     EXPECT_EQ(dem->particles().ownedCount(), 150u);
-    EXPECT_EQ(outside, 0);
+    EXPECT_EQ(run.outside, 0);
     EXPECT_TRUE(dem->checkState().healthy) << dem->checkState().summary();
 }
 } // namespace

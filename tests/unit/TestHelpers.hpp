@@ -7,7 +7,9 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 namespace demTest {
@@ -125,6 +127,73 @@ inline SurfaceMesh mitreBend(double pipeRadius, double length, int nTheta, int n
 inline void addSurface(DEMSystem& dem, const SurfaceMesh& mesh)
 {
     dem.walls().addSurface(mesh.points, mesh.faces, mesh.facePatch, true);
+}
+
+/// The wall tests' long random run: 150 particles of `radius` in a harmonic trap (omega 300
+/// rad/s) whose centre moves every 10000 steps from the bend's middle on the centre line to
+/// half a radius behind the outer wall (mitre: the outer corner), the inner wall (mitre: the
+/// inner ridge) and the side wall, pressing the particles onto it, velocities redrawn (8 m/s,
+/// random directions) every 5000 steps, pair contacts and the DEM's own gravity: they hit
+/// every part of the wall at all angles, until more than 1e6 wall contacts (contact-steps).
+/// Placed at least `clearance` clear of `geometry`'s exact pipe; `outside(x)` counts a centre
+/// outside the pipe (every 10 steps).
+struct RandomWallRun {
+    std::uint64_t wallContacts = 0;
+    int steps = 0, outside = 0, maxContacts = 0;
+};
+template <class Outside>
+RandomWallRun throwParticlesAtTheWall(DEMSystem& dem, const BendPipeGeometry& geometry, double radius,
+                                      double clearance, Outside&& outside)
+{
+    const double R = geometry.bendRadius, pipeRadius = geometry.pipeRadius;
+    const bool mitre = R == 0.0;
+    const Vec3 middle = !mitre ? Vec3(R * std::sin(pi / 4), R - R * std::cos(pi / 4), 0) : Vec3::Zero();
+    const Vec3 outward = Vec3(1, -1, 0).normalized();  // from the middle to the outer wall / corner
+    const double toWall = !mitre ? pipeRadius : std::sqrt(2.0) * pipeRadius;
+    const std::vector<Vec3> trapCentres{middle, middle + 1.5 * toWall * outward, middle - 1.5 * toWall * outward,
+                                        middle + Vec3(0, 0, 1.5 * pipeRadius)};
+    const BendPipeSurface exact(geometry);
+    Vec3 centre = middle;
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    std::vector<ParticleInit> inits;
+    while (inits.size() < 150) {
+        ParticleInit p;
+        p.radius = radius;
+        p.position = centre + 0.02 * Vec3(unit(random), unit(random), unit(random));
+        if (outside(p.position) || exact.distanceToWall(p.position) < radius + clearance) continue;
+        bool free = true;
+        for (const ParticleInit& q : inits) free = free && (q.position - p.position).norm() > 2 * radius;
+        if (free) inits.push_back(p);
+    }
+    dem.addParticles(inits);
+    const double omegaSquared = 300.0 * 300.0;
+    dem.setExternalForceFunctor([&](const ParticleStore& particles, std::size_t i, double) {
+        return Vec3(-particles.mass[i] * omegaSquared * (particles.position[i] - centre));
+    });
+    RandomWallRun run;
+    for (; run.steps < 400000 && run.wallContacts < 1000000; ++run.steps) {
+        const int step = run.steps;
+        if (step % 10000 == 0) centre = trapCentres[static_cast<std::size_t>(step / 10000) % trapCentres.size()];
+        if (step % 5000 == 0) {
+            for (std::size_t i = 0; i < dem.particles().ownedCount(); ++i) {
+                Vec3 direction(unit(random), unit(random), unit(random));
+                dem.particles().velocity[i] = 8.0 * direction.normalized();
+            }
+        }
+        dem.step(1e-6);
+        for (std::size_t i = 0; i < dem.particles().ownedCount(); ++i) {
+            run.wallContacts += dem.wallContactCount()[i];
+            run.maxContacts = std::max<int>(run.maxContacts, dem.wallContactCount()[i]);
+        }
+        if (step % 10 == 0) {
+            for (std::size_t i = 0; i < dem.particles().ownedCount(); ++i) {
+                if (outside(dem.particles().position[i])) ++run.outside;
+            }
+        }
+    }
+    dem.setExternalForceFunctor(nullptr);
+    return run;
 }
 
 inline double baseMass(double radius) { return formulas::sphereMass(radius, 1123.0); }
