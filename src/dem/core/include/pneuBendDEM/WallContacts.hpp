@@ -25,9 +25,9 @@
 // SmoothedFacets.hpp): in step 2 a facet gives the smooth surface's wall point where the
 // centre projects into it along the interpolated normals (a face candidate: overlap
 // r - d, the interpolated normal; none when d >= r even if the flat facet is nearer) and
-// its flat closest point elsewhere, which counts only when no smooth candidate lies within
-// the merge angle of it (a feature edge, an open rim); a centre behind the smooth surface
-// has penetrated it. The screen of step 2 and the candidate rows reach each facet's
+// its flat closest point elsewhere, which counts only when the centre projects onto no
+// smoothed facet whose normal lies within the merge angle of it (a feature edge, an open
+// rim); a centre behind the smooth surface has penetrated it. The screen of step 2 and the candidate rows reach each facet's
 // screen margin further (SmoothedFacets::screenMargin).
 //
 // With a smooth surface (setSmoothSurface: the exact bend pipe, BendPipeSurface.hpp) the
