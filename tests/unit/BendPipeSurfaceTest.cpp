@@ -286,11 +286,7 @@ void noParticleLeavesThroughTheWall(double RbyD)
               << " wall contacts, " << totals.pwOnsets << " wall onsets (max approach speed " << totals.pwOnsetSpeedMax
               << " m/s), " << totals.ppOnsets << " pair onsets, at most " << run.maxContacts
               << " wall contacts at once, lost " << dem->massAccount().lostCount << ", outside " << run.outside << "\n";
-    EXPECT_GE(run.wallContacts, 1000000u);
-    EXPECT_EQ(dem->massAccount().lostCount, 0u);
-    EXPECT_EQ(dem->particles().ownedCount(), 150u);
-    EXPECT_EQ(run.outside, 0);
-    EXPECT_TRUE(dem->checkState().healthy) << dem->checkState().summary();
+    expectNothingLeftTheWall(*dem, run);
 }
 } // namespace
 

@@ -333,11 +333,7 @@ void noParticleLeavesTheSmoothedWall(double RbyD)
               << " feature edges) random run: " << run.steps << " steps, " << run.wallContacts << " wall contacts, "
               << dem->contactStatistics().regions.at(0).pwOnsets << " wall onsets, lost "
               << dem->massAccount().lostCount << ", outside " << run.outside << "\n";
-    EXPECT_GE(run.wallContacts, 1000000u);
-    EXPECT_EQ(dem->massAccount().lostCount, 0u);
-    EXPECT_EQ(dem->particles().ownedCount(), 150u);
-    EXPECT_EQ(run.outside, 0);
-    EXPECT_TRUE(dem->checkState().healthy) << dem->checkState().summary();
+    expectNothingLeftTheWall(*dem, run);
 }
 } // namespace
 

@@ -6,6 +6,7 @@
 #include "pneuBendDEM/PipeSurface.hpp"
 
 #include <Eigen/Geometry>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -194,6 +195,17 @@ RandomWallRun throwParticlesAtTheWall(DEMSystem& dem, const BendPipeGeometry& ge
     }
     dem.setExternalForceFunctor(nullptr);
     return run;
+}
+
+/// What the long random run must give (gtest expectations): more than 1e6 wall contacts, not
+/// one particle lost or outside, all 150 still there, a healthy state.
+inline void expectNothingLeftTheWall(const DEMSystem& dem, const RandomWallRun& run)
+{
+    EXPECT_GE(run.wallContacts, 1000000u);
+    EXPECT_EQ(dem.massAccount().lostCount, 0u);
+    EXPECT_EQ(dem.particles().ownedCount(), 150u);
+    EXPECT_EQ(run.outside, 0);
+    EXPECT_TRUE(dem.checkState().healthy) << dem.checkState().summary();
 }
 
 inline double baseMass(double radius) { return formulas::sphereMass(radius, 1123.0); }

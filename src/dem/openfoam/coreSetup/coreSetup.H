@@ -113,6 +113,7 @@ Usage
 
 SourceFiles
     coreSetup.C
+    coreSetupWallSurface.C (addWallSurface)
 
 \*---------------------------------------------------------------------------*/
 
