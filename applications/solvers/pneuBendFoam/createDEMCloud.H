@@ -8,6 +8,13 @@ if (demCloud::present(mesh))
     const scalar muGas =
         rhoGas.value()*gAverage(laminarTransport.nu()().primitiveField());
     demCloudPtr.reset(new demCloud(U, rhoGas.value(), muGas, g.value()));
+    // A smoothed source is written (particleDragImpulse holds the impulse
+    // booked in the particles' cells, particleMomentumSource what the gas
+    // takes)
+    if (demCloudPtr->sourceSmoothed())
+    {
+        particleMomentumSource.writeOpt() = IOobject::AUTO_WRITE;
+    }
 }
 else
 {

@@ -123,7 +123,7 @@ Foam::word Foam::demCloud::readCloudName(const dictionary& dict)
             "wall", "voidFreeSolidsFractionLimit", "explicitCouplingLimit",
             "particleParticle", "particleWall", "injection", "outlets",
             "wallPatches", "wallSurface", "triSurfaceCoeffs", "voidFractionCoeffs",
-            "debugCell", "debugSource",
+            "sourceSmoothingLength", "debugCell", "debugSource",
             "analysis", "particleMotion", "manualInjection", "concurrentDEM",
             "restartParticles"
         })
@@ -741,6 +741,12 @@ void Foam::demCloud::setMomentumSource(volVectorField& S)
 bool Foam::demCloud::semiImplicit() const
 {
     return source_->semiImplicit();
+}
+
+
+bool Foam::demCloud::sourceSmoothed() const
+{
+    return source_->smoothing().active();
 }
 
 

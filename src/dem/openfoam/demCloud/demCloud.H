@@ -482,6 +482,9 @@ public:
         //- dragSource semiImplicit
         bool semiImplicit() const;
 
+        //- The source is spread over sourceSmoothingLength (> 0)
+        bool sourceSmoothed() const;
+
         //- Sets the gas volume fraction (1 - alpha_p with coupling
         //  voidFraction, else 1)
         void setVoidFraction(volScalarField& alphac) const;

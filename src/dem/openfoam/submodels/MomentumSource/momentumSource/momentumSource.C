@@ -22,10 +22,11 @@ namespace Foam
 Foam::momentumSource::momentumSource
 (
     const fvMesh& mesh,
-    const dictionary&
+    const dictionary& cloudDict
 )
 :
     mesh_(mesh),
+    smoothing_(mesh, cloudDict),
     cellImpulse_(mesh.nCells(), Zero),
     stepParticleImpulse_(Zero),
     cellDragCoefficient_(mesh.nCells(), 0.0),
@@ -50,7 +51,9 @@ Foam::momentumSource::momentumSource
     stepCouplingNumber_(0),
     maxCouplingNumber_(0),
     stepWorstCell_(-1)
-{}
+{
+    smoothing_.report();
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -615,6 +618,7 @@ void Foam::momentumSource::source
     if (twoWay)
     {
         S.primitiveFieldRef() = cellImpulse_/(dtf*mesh_.V());
+        smoothing_.smooth(S);
     }
     else
     {
@@ -652,6 +656,7 @@ void Foam::momentumSource::dragCoefficient
     if (twoWay)
     {
         K.primitiveFieldRef() = cellDragCoefficient_/mesh_.V();
+        smoothing_.smooth(K);
     }
     else
     {

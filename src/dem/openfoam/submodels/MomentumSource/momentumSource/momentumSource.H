@@ -23,7 +23,9 @@ Description
     cells (a particle removed during the step: its impulse since the last
     location to its last cell), and
         S = sum(impulse)/(dt_f V_cell)   [N/m^3],
-    without under-relaxation, smoothing or blending.  Hence
+    without under-relaxation or blending, then spread over the length
+    sourceSmoothingLength (sourceSmoothing; 0, the default, leaves it in
+    the cells).  Hence
     sum_cells S V dt_f equals the total drag impulse on the particles,
     including the ones that left, to round-off; both are logged each step
     ("momentum balance").  The source is so placed along the path to
@@ -85,6 +87,7 @@ SourceFiles
 
 #include "volFields.H"
 #include "autoPtr.H"
+#include "sourceSmoothing.H"
 #include "runTimeSelectionTables.H"
 
 #include <cstdint>
@@ -121,6 +124,9 @@ protected:
     // Protected Data
 
         const fvMesh& mesh_;
+
+        //- The source's spread over a physical length (off by default)
+        sourceSmoothing smoothing_;
 
         //- Drag impulse per cell over the last finished DEM step [N s]
         vectorField cellImpulse_;
@@ -379,15 +385,16 @@ public:
             //  implicitly (K)
             virtual bool semiImplicit() const = 0;
 
-            //- S = impulse/(dt_f V) of the last finished step, zero
-            //  without two-way coupling (internal field only)
+            //- S = impulse/(dt_f V) of the last finished step, smoothed,
+            //  zero without two-way coupling
             void source(volVectorField& S, const bool twoWay) const;
 
             //- Logs the step's momentum balance of S against the particles'
             //  impulse (two-way coupling)
             void checkBalance(const volVectorField& S);
 
-            //- K = sum(f/|u - v|)/V_cell, zero without two-way coupling
+            //- K = sum(f/|u - v|)/V_cell, smoothed as S, zero without
+            //  two-way coupling
             void dragCoefficient(volScalarField& K, const bool twoWay) const;
 
             //- Before the gas solve: the gas velocity of the source's drag
@@ -415,6 +422,11 @@ public:
 
 
         // Access
+
+            const sourceSmoothing& smoothing() const
+            {
+                return smoothing_;
+            }
 
             scalar stepCouplingNumber() const
             {

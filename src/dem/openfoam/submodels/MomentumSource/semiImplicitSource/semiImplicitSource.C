@@ -50,12 +50,32 @@ Foam::vector Foam::momentumSources::semiImplicitSource::correctParticles
         return total;
     }
     const scalar dtf = mesh_.time().deltaTValue();
-    const vectorField& Unew = U.primitiveField();
+    // The change of the gas velocity the implicit part took, smoothed as K
+    // was: the gas took sum_c K_c du_c V_c with K smoothed, which is
+    // sum_i f_i/|u - v_i| (smoothed du) at particle i's cell (the smoothing
+    // is symmetric, sourceSmoothing), so each particle owes its share of
+    // the smoothed du
+    volVectorField du
+    (
+        IOobject
+        (
+            "semiImplicitVelocityChange",
+            mesh_.time().timeName(),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh_,
+        dimensionedVector(dimVelocity, Zero)
+    );
+    du.primitiveFieldRef() = U.primitiveField() - linearisationVelocity_;
+    smoothing_.smooth(du);
+    const vectorField& change = du.primitiveField();
     for (std::size_t k = 0; k < coefficientIds_.size(); ++k)
     {
         const label celli = coefficientCells_[k];
-        const vector J =
-            (coefficients_[k]*dtf)*(Unew[celli] - linearisationVelocity_[celli]);
+        const vector J = (coefficients_[k]*dtf)*change[celli];
         const std::size_t id = std::size_t(coefficientIds_[k]);
         if (correctionOfId_.size() <= id)
         {

@@ -18,7 +18,8 @@ Description
     split linearises the particles' drag impulse about the gas velocity
     their drag saw, so the particles take the same linearised impulse:
     after the gas solve (correctParticles) each particle of the cell is
-    owed f_i/|u - v_i| dt_f (u^(n+1) - u^n) of the cell, its share of K,
+    owed f_i/|u - v_i| dt_f (u^(n+1) - u^n) of the cell (smoothed as K
+    where the source is smoothed, sourceSmoothing), its share of K,
     and takes it as a momentum change before its next DEM step
     (applyCorrections).  The gas and the particles so exchange the same
     momentum to round-off every step (pneuBendFoam logs both).  Frozen
