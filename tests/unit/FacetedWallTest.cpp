@@ -103,6 +103,9 @@ TEST(FacetedWall, ConcaveRightAngleCornerGivesTwoContacts)
 // concave V between two facets): the two facets form ONE contact (merge angle 30 deg)
 // with the static Hertz overlap of a single contact carrying m g (tolerance 1 %;
 // a double-counted contact would give (1/(2 cos 4.5 deg))^(2/3) = 0.63 of it).
+// The particle keeps rocking across the groove (z within +-2 um, the overlap within
+// +-5 % of its mean), so the overlap is the mean over 10 ms after 30 ms of settling
+// (single samples after 30 ms lay between 0.98 and 1.07 of the static overlap).
 TEST(FacetedWall, PipeBottomEdgeGivesOneContact)
 {
     std::unique_ptr<DEMSystem> dem(makeSystem(Vec3(0, -g, 0)));
@@ -117,11 +120,20 @@ TEST(FacetedWall, PipeBottomEdgeGivesOneContact)
     dem->addParticle(p);
     dem->run(1e-6, 30000);
     const double expected = formulas::hertzStaticOverlap(baseMass(radius) * g, radius, wallEffectiveModulus());
-    const Vec3 x = dem->particles().position[0];
-    const double overlap = radius - dem->walls().distanceToNearestFacet(x, radius);
-    std::cout << "V-groove: z offset " << x.z() << ", overlap/expected " << overlap / expected << "\n";
-    EXPECT_EQ(dem->wallContactCount()[0], 1);
-    EXPECT_NEAR(overlap / expected, 1.0, 0.01);
+    double meanOverlap = 0.0, largestOffset = 0.0;
+    int largestCount = 0;
+    const int samples = 1000;
+    for (int k = 0; k < samples; ++k) {
+        dem->run(1e-6, 10);
+        const Vec3 x = dem->particles().position[0];
+        meanOverlap += (radius - dem->walls().distanceToNearestFacet(x, radius)) / samples;
+        largestOffset = std::max(largestOffset, std::abs(x.z()));
+        largestCount = std::max(largestCount, static_cast<int>(dem->wallContactCount()[0]));
+    }
+    std::cout << "V-groove: |z offset| up to " << largestOffset << ", mean overlap/expected "
+              << meanOverlap / expected << "\n";
+    EXPECT_EQ(largestCount, 1);
+    EXPECT_NEAR(meanOverlap / expected, 1.0, 0.01);
 }
 
 // Sliding around the inside of a straight 40-facet pipe (no gravity, mu = 0, e = 0.4)

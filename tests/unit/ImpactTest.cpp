@@ -183,10 +183,11 @@ TEST(HertzImpact, ReferenceCaseTenMetresPerSecondIsAccepted)
 //    impact at e = 0.1 delivered 0.098 at 1e-6 s and 0.096 at 4e-6 s). The single impacts' spread
 //    is written to the curve file, not asserted (a property of the step, stated in the
 //    README's contact model section).
-//  - OPEN: at 4e-6 s the clipped laws' mean lies below the set e by up to 0.55 % (the
-//    calibrated law particle-wall at e = 0.2: 0.1989, at e = 0.4: 0.3983); the clip's cut
-//    of the last contact step is not resolved. That entry is held to 1 % (so that it cannot
-//    grow unseen) and reported as open; every other entry is asserted within 0.5 %.
+//  - The clip's step: in the step where the separating force turns negative the clipped
+//    laws take the step's mean of max(0, F) (HertzMindlinNormal.hpp); with the clip of the
+//    step's mean instead the calibrated law delivered 0.1989 for e = 0.2 particle-wall at
+//    4e-6 s (-0.56 %), now 0.1991 (-0.47 %, the largest deviation of the table; 64 places
+//    of the touch give the same mean as 8 to 1e-4, so it is the step's, not the sampling's).
 TEST(Restitution, DeliveredAgainstSetForEveryNormalDamping)
 {
     struct Expected {
@@ -226,13 +227,7 @@ TEST(Restitution, DeliveredAgainstSetForEveryNormalDamping)
                     if (damping == NormalDamping::clippedReference && dt > 1e-7) {
                         continue;  // the uncalibrated law's curve is the fine step's
                     }
-                    const bool open = damping == NormalDamping::calibrated && wall && dt > 2e-6 &&
-                                      value.set > 0.15 && value.set < 0.3;
-                    if (open) {
-                        std::cout << "OPEN: calibrated pw, e = " << value.set << ", dt = " << dt << ": mean " << mean
-                                  << " (" << (mean / expected - 1.0) * 100.0 << " %)\n";
-                    }
-                    EXPECT_NEAR(mean / expected, 1.0, open ? 1e-2 : 5e-3)
+                    EXPECT_NEAR(mean / expected, 1.0, 5e-3)
                         << nameOf(damping) << (wall ? " pw" : " pp") << ", e = " << value.set << ", dt = " << dt
                         << ": mean " << mean << " over " << count << " (" << smallest << " .. " << largest << ")";
                 }

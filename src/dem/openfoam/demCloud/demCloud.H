@@ -111,6 +111,7 @@ Usage
     coupling            voidFree;       // couplingModel.H
     dragModel           schillerNaumann;// dragModel.H (optional)
     dragSource          explicit;       // momentumSource.H
+    sourceSmoothingLength 0;            // sourceSmoothing.H (optional)
     interpolation       cellPoint;      // gasInterpolation.H
     interpolationInterval 10;
     concurrentDEM       off;            // steppingModel.H
@@ -134,6 +135,7 @@ Usage
         coupling           | voidFree, voidFraction, oneWay, none      | yes |
         dragModel          | schillerNaumann, diFelice                 | no  | diFelice with voidFraction, else schillerNaumann
         dragSource         | explicit, semiImplicit                    | yes |
+        sourceSmoothingLength | [m] the source spread over L by diffusion (sourceSmoothing.H), 0 .. a quarter of the mesh's smallest extent | no | 0
         explicitCouplingLimit | explicit: stop above this coupling number, > 0 | no | 2
         voidFreeSolidsFractionLimit | voidFree: warn above this peak solids fraction, (0, 1] | no | 0.03
         interpolation      | cell, cellPoint                           | yes |

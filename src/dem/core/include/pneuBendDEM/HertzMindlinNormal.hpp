@@ -25,10 +25,18 @@
 // step delivered 0.096; ImpactTest's Restitution test measures this form). The centred mean takes the step's part before the touch as zero
 // (Phi(0) = 0), and the delivered e, averaged over where the touch falls in the step,
 // converges to the set one.
+// The clip in a DEM step. Separating, the damped law's force turns negative before the overlap closes (the damping's
+// dn^(1/4) vn outgrows the elastic dn^(3/2)); the clipped law's impulse in the step where it does is the step's
+// mean of max(0, F), which is larger than the clip of the step's mean F (max is convex). Where the force is
+// negative at the step's centre or end (or the overlap closes within the step), the step's force is therefore the
+// mean of max(0, F) over the step, F at 16 points with the overlap moving at the predicted normal velocity
+// (clippedStepMean). With the clip of the mean, the calibrated law delivered e = 0.2 at 0.1989 (-0.56 %) at the
+// fast DEM step (4e-6 s, particle-wall, 5 m/s), the unclipped law 0.1997 (ImpactTest's Restitution test).
 // The material pair's E*, beta, ... are prepared once (MaterialPairTable), not per contact.
 
 #include "pneuBendDEM/MaterialPairTable.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace pneuBend {
@@ -73,11 +81,51 @@ struct HertzMindlinNormal {
             dampingForce = -pair.normalDampingFactor * result.sqrtNormalStiffnessMass * normalVelocity;
         }
         double normalForce = result.elasticNormalForce + dampingForce;
+        if (clipNormalForce && step > 0.0 && predictedNormalVelocity > 0.0 && pair.normalDampingFactor > 0.0) {
+            // Separating: where the force turns negative within the step, the step's mean of the clipped force,
+            // not the clip of the step's mean (which is smaller: max is convex)
+            const double endOverlap = normalOverlap - 0.5 * step * predictedNormalVelocity;
+            if (normalForce < 0.0 || endOverlap <= 0.0 ||
+                pointForce(pair, effectiveRadius, effectiveMass, endOverlap, predictedNormalVelocity) < 0.0) {
+                normalForce = clippedStepMean(pair, effectiveRadius, effectiveMass, normalOverlap,
+                                              predictedNormalVelocity, step);
+            }
+        }
         if (clipNormalForce && normalForce < 0.0) {
             normalForce = 0.0;
         }
         result.normalForce = normalForce;
         return result;
+    }
+
+    /// The law's force at the overlap dn [m] and normal velocity vn [m/s], not clipped: 0 for dn <= 0.
+    static double pointForce(const PairParameters& pair, double effectiveRadius, double effectiveMass,
+                             double overlap, double normalVelocity)
+    {
+        if (overlap <= 0.0) {
+            return 0.0;
+        }
+        const double sqrtOverlap = std::sqrt(overlap);
+        const double elastic = 4.0 / 3.0 * pair.effectiveYoungsModulus * std::sqrt(effectiveRadius) * overlap *
+                               sqrtOverlap;
+        const double sqrtStiffnessMass = std::sqrt(2.0 * pair.effectiveYoungsModulus * effectiveMass *
+                                                   std::sqrt(effectiveRadius) * sqrtOverlap);  // sqrt(Sn m*)
+        return elastic - pair.normalDampingFactor * sqrtStiffnessMass * normalVelocity;
+    }
+
+    /// The mean over the step centred on the force's time of max(0, F), the overlap moving at the predicted
+    /// normal velocity (midpoint rule, clippedStepPoints points).
+    static double clippedStepMean(const PairParameters& pair, double effectiveRadius, double effectiveMass,
+                                  double overlap, double normalVelocity, double step)
+    {
+        constexpr int clippedStepPoints = 16;
+        double sum = 0.0;
+        for (int j = 0; j < clippedStepPoints; ++j) {
+            const double time = ((j + 0.5) / clippedStepPoints - 0.5) * step;
+            sum += std::max(0.0, pointForce(pair, effectiveRadius, effectiveMass, overlap - normalVelocity * time,
+                                            normalVelocity));
+        }
+        return sum / clippedStepPoints;
     }
 };
 
