@@ -55,23 +55,27 @@ Foam::vector Foam::momentumSources::semiImplicitSource::correctParticles
     // sum_i f_i/|u - v_i| (smoothed du) at particle i's cell (the smoothing
     // is symmetric, sourceSmoothing), so each particle owes its share of
     // the smoothed du
-    volVectorField du
-    (
-        IOobject
+    vectorField change(U.primitiveField() - linearisationVelocity_);
+    if (smoothing_.active())
+    {
+        volVectorField du
         (
-            "semiImplicitVelocityChange",
-            mesh_.time().timeName(),
+            IOobject
+            (
+                "semiImplicitVelocityChange",
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
             mesh_,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        mesh_,
-        dimensionedVector(dimVelocity, Zero)
-    );
-    du.primitiveFieldRef() = U.primitiveField() - linearisationVelocity_;
-    smoothing_.smooth(du);
-    const vectorField& change = du.primitiveField();
+            dimensionedVector(dimVelocity, Zero)
+        );
+        du.primitiveFieldRef() = change;
+        smoothing_.smooth(du);
+        change = du.primitiveField();
+    }
     for (std::size_t k = 0; k < coefficientIds_.size(); ++k)
     {
         const label celli = coefficientCells_[k];

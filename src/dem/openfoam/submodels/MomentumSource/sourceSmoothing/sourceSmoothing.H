@@ -26,9 +26,12 @@ Description
     form of CFD-DEM's source smoothing (as CFDEMcoupling's constant
     diffusion smoothing; Capecelatro and Desjardins, J Comput Phys 238,
     2013, on filters of a few particle diameters).  Why: the drag source
-    concentrated in the particle's own cell makes a rope's momentum sink
-    sharper the finer the mesh, and with it the bend statistics
-    (benchmarks/wallSurface, the mesh study).
+    concentrated in the particle's own cell slows the gas that cell gives
+    the particle by an amount that grows as the cell shrinks towards the
+    particle's size (the particle feels its own wake), so the coupling
+    depends on the mesh; spread over L it depends on L
+    (tests/cases/coupled_sourceSmoothing.sh; its effect on base case A's
+    mesh study: benchmarks/wallSurface).
     The smoothing conserves the source to round-off (every face's flux
     leaves one cell and enters the other) and is symmetric: the same
     operator on the drag coefficient K and, in the semi-implicit source's
