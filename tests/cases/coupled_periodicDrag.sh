@@ -39,6 +39,7 @@
 #   - reported: rho (G - G0) V / sum f_drag (not 1: the particles also
 #     change the velocity profile and so the wall shear).
 #------------------------------------------------------------------------------
+. "$PNEUBEND_DIR/tests/cases/coupled_functions"
 top=$(pwd)
 
 ductCase()
@@ -96,35 +97,7 @@ solvers
 PIMPLE { momentumPredictor yes; nOuterCorrectors 1; nCorrectors 2; nNonOrthogonalCorrectors 0;
     p_rghRefCell 0; p_rghRefValue 0; }
 EOF
-    cat > constant/fvOptions <<EOF
-$header fvOptions; }
-meanU { type meanVelocityForce; active yes;
-    meanVelocityForceCoeffs { selectionMode all; fields (U); Ubar (1 0 0); } }
-EOF
-    cat > constant/transportProperties <<EOF
-$header transportProperties; }
-transportModel Newtonian; nu 5e-4; rho 1.2;
-EOF
-    cat > constant/turbulenceProperties <<EOF
-$header turbulenceProperties; }
-simulationType laminar;
-EOF
-    cat > constant/g <<EOF
-FoamFile { version 2.0; format ascii; class uniformDimensionedVectorField; object g; }
-dimensions [0 1 -2 0 0 0 0]; value (0 0 0);
-EOF
-    cat > 0/U <<EOF
-FoamFile { version 2.0; format ascii; class volVectorField; object U; }
-dimensions [0 1 -1 0 0 0 0]; internalField uniform (1 0 0);
-boundaryField { periodicIn { type cyclic; } periodicOut { type cyclic; }
-    walls { type noSlip; } }
-EOF
-    cat > 0/p_rgh <<EOF
-FoamFile { version 2.0; format ascii; class volScalarField; object p_rgh; }
-dimensions [0 2 -2 0 0 0 0]; internalField uniform 0;
-boundaryField { periodicIn { type cyclic; } periodicOut { type cyclic; }
-    walls { type zeroGradient; } }
-EOF
+    periodicDuctGas
     if [ "$particles" = yes ]; then
         "$PNEUBEND_PYTHON" - > constant/fixed.particles <<'EOF'
 import numpy as np

@@ -37,6 +37,7 @@
 #   - bad input: L < 0 and L above a quarter of the mesh's smallest extent
 #     stop naming the entry and the allowed range.
 #------------------------------------------------------------------------------
+. "$PNEUBEND_DIR/tests/cases/coupled_functions"
 top=$(pwd)
 
 smoothingCase()
@@ -88,33 +89,7 @@ EOD
 $header decomposeParDict; }
 numberOfSubdomains 2; method simple; coeffs { n (1 2 1); }
 EOD
-    cat > constant/fvOptions <<EOD
-$header fvOptions; }
-meanU { type meanVelocityForce; active yes;
-    meanVelocityForceCoeffs { selectionMode all; fields (U); Ubar (1 0 0); } }
-EOD
-    cat > constant/transportProperties <<EOD
-$header transportProperties; }
-transportModel Newtonian; nu 5e-4; rho 1.2;
-EOD
-    cat > constant/turbulenceProperties <<EOD
-$header turbulenceProperties; }
-simulationType laminar;
-EOD
-    cat > constant/g <<EOD
-FoamFile { version 2.0; format ascii; class uniformDimensionedVectorField; object g; }
-dimensions [0 1 -2 0 0 0 0]; value (0 0 0);
-EOD
-    cat > 0/U <<EOD
-FoamFile { version 2.0; format ascii; class volVectorField; object U; }
-dimensions [0 1 -1 0 0 0 0]; internalField uniform (1 0 0);
-boundaryField { periodicIn { type cyclic; } periodicOut { type cyclic; } walls { type noSlip; } }
-EOD
-    cat > 0/p_rgh <<EOD
-FoamFile { version 2.0; format ascii; class volScalarField; object p_rgh; }
-dimensions [0 2 -2 0 0 0 0]; internalField uniform 0;
-boundaryField { periodicIn { type cyclic; } periodicOut { type cyclic; } walls { type zeroGradient; } }
-EOD
+    periodicDuctGas
     echo '2.9e-3 18.4e-3 17.7e-3 0 0 0 0 0 0 1e-3' > constant/fixed.particles
     cat > constant/cloudProperties <<EOD
 $header cloudProperties; }
