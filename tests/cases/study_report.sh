@@ -15,7 +15,8 @@
 # planted pressure drops: three seeds at 100, 102, 104 Pa give "102.00 ±
 # 2.00", and a gas-velocity sweep whose ends differ by 5 Pa (1.77 sigma of a
 # difference, 2 sqrt(2) sigma = 5.66 Pa) is within the noise, by 6 Pa
-# (2.12 sigma) beyond it.
+# (2.12 sigma) beyond it; compareWithSeeds' z values against planted pressure
+# drops (a run, its seeds' mean and --versus another setting).
 #------------------------------------------------------------------------------
 . "$PNEUBEND_DIR/tests/cases/coupled_functions"
 mkdir pneumaticBend
@@ -218,4 +219,47 @@ checkTrend()
 }
 checkTrend 105 "within the noise (1.8 sigma"
 checkTrend 106 "beyond the noise (2.1 sigma"
+
+# compareWithSeeds (a setting against the study's seed noise, and --versus
+# another setting) on the planted pressure drops: the seeds at 100, 102,
+# 104 Pa (mean 102, s 2, n 3), U16 at 106 Pa with a second "seed" (the run
+# U10.6 at 100 Pa) and U10.6 alone as the compared setting.  Expected z:
+# U16 (106 - 102)/(2 sqrt(1 + 1/3)) = +1.7, its second seed -0.9, their mean
+# (103 - 102)/(2 sqrt(1/2 + 1/3)) = +0.5; against U10.6 (103 - 100)/
+# (2 sqrt(1/2 + 1)) = +1.2; with U16 at 107 Pa: +2.2, beyond the noise.  The
+# base case's own run reproduces the study's row; planted otherwise, the
+# summary must say that the noise was made by other code.
+mkdir -p cmp/one cmp/two
+for m in baseCaseA U16; do ln -sfn "$PWD/runs/study/$m" cmp/one/$m; done
+ln -sfn "$PWD/runs/study/U10.6" cmp/one/U16_seed9
+ln -sfn "$PWD/runs/study/U10.6" cmp/two/U10.6
+printf 'baseCaseA\nU16\nU16_seed9\n' > cmp/one/members
+printf 'U10.6\n' > cmp/two/members
+compareDp()
+{
+    "$PNEUBEND_PYTHON" compareWithSeeds cmp/one $report/results/runs.csv "planted" --versus cmp/two U10.6 \
+        > cmp/result.md 2> cmp/log || { cat cmp/log; exit 1; }
+}
+expectLine()
+{
+    grep -qF -- "$1" cmp/result.md && echo "ok   compareWithSeeds: $2" \
+        || { echo "FAIL compareWithSeeds: $2: no line with '$1' in"; cat cmp/result.md; exit 1; }
+}
+compareDp
+expectLine "| dp [Pa] | 102 ± 2 | 106 (+1.7) | 100 (-0.9) | 103 (+0.5) |" \
+    "dp z of the run, the second seed and their mean against the seeds"
+expectLine "| dp [Pa] | 100 | 103, +3.00 % (+1.2) |" "dp against the compared setting"
+expectLine "The run \`baseCaseA\` reproduces the study's run of seed" "the base case's run reproduces the study's row"
+# (U16's bend statistics differ from the base case's: only its dp is looked at)
+grep "^- \`U16\`: " cmp/result.md | grep -qF "dp [Pa] (z =" \
+    && { echo "FAIL compareWithSeeds: U16 at 106 Pa listed beyond the noise"; cat cmp/result.md; exit 1; }
+echo "ok   compareWithSeeds: U16 at 106 Pa not listed beyond the noise in dp"
+plantDp U16 107
+compareDp
+grep "^- \`U16\`: " cmp/result.md | grep -qF "dp [Pa] (z = 2.2)" \
+    && echo "ok   compareWithSeeds: U16 at 107 Pa beyond the noise (z = 2.2)" \
+    || { echo "FAIL compareWithSeeds: U16 at 107 Pa not beyond the noise at z = 2.2"; cat cmp/result.md; exit 1; }
+plantDp baseCaseA 101
+compareDp
+expectLine "**The run \`baseCaseA\` differs from the study's run of seed" "a base case run of other code is named"
 echo PASS
