@@ -295,17 +295,9 @@ TEST(SmoothedFacets, RestingOnTheBottomAtTheBendDoesNotCreep)
     const SurfaceMesh surface = bendStl(0.5);
     for (const double x : {0.0, -5e-4}) {
         auto dem = makeSystem(surface, 30.0, Vec3(0, -g, 0));
-        const double m = baseMass(radius);
-        ParticleInit p;
-        p.radius = radius;
-        p.position = Vec3(x, -pipeRadius + radius - formulas::hertzStaticOverlap(m * g, radius, wallEffectiveModulus()), 0);
-        dem->addParticle(p);
-        dem->run(1e-6, 50000);
-        const double moved = (dem->particles().position[0] - p.position).norm();
+        const double moved = restOnThePipeBottom(*dem, x, radius, pipeRadius, g);
         std::cout << "smoothed 0.5 deg STL, resting at x = " << x << ": moved " << moved << " m in 50 ms\n";
         EXPECT_LT(moved, 1e-9);
-        EXPECT_EQ(dem->wallContactCount()[0], 1);
-        EXPECT_EQ(dem->massAccount().lostCount, 0u);
     }
 }
 

@@ -223,4 +223,21 @@ inline double particleEffectiveModulus()
     return formulas::effectiveYoungsModulus(p.youngsModulus(), p.poissonRatio, p.youngsModulus(), p.poissonRatio);
 }
 
+/// A base-case particle of the radius placed on the bottom of a horizontal pipe of the
+/// radius along x (axis y = z = 0) at x, at the static Hertz overlap under gravity g, left
+/// for 50 ms at the DEM step 1e-6 s; the distance its centre moved [m] (gtest
+/// expectations: still one wall contact, nothing lost).
+inline double restOnThePipeBottom(DEMSystem& dem, double x, double radius, double pipeRadius, double g)
+{
+    ParticleInit p;
+    p.radius = radius;
+    p.position = Vec3(x, -pipeRadius + radius -
+                             formulas::hertzStaticOverlap(baseMass(radius) * g, radius, wallEffectiveModulus()), 0);
+    dem.addParticle(p);
+    dem.run(1e-6, 50000);
+    EXPECT_EQ(dem.wallContactCount()[0], 1);
+    EXPECT_EQ(dem.massAccount().lostCount, 0u);
+    return (dem.particles().position[0] - p.position).norm();
+}
+
 } // namespace demTest
