@@ -75,28 +75,6 @@ functions
         regionType patch; name walls; operation areaIntegrate; fields (wallShearStress); }
 }
 EOF
-    cat > system/fvSchemes <<EOF
-$header fvSchemes; }
-ddtSchemes { default Euler; }
-gradSchemes { default Gauss linear; }
-divSchemes { default none; div(phi,U) Gauss linear; div(alphaPhi,U) Gauss linear;
-    div(((alphac*nuEff)*dev2(T(grad(U))))) Gauss linear;
-    div((nuEff*dev2(T(grad(U))))) Gauss linear; }
-laplacianSchemes { default Gauss linear corrected; }
-interpolationSchemes { default linear; }
-snGradSchemes { default corrected; }
-EOF
-    cat > system/fvSolution <<EOF
-$header fvSolution; }
-solvers
-{
-    p_rgh { solver PCG; preconditioner DIC; tolerance 1e-12; relTol 0; }
-    p_rghFinal { \$p_rgh; }
-    "U.*" { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-12; relTol 0; }
-}
-PIMPLE { momentumPredictor yes; nOuterCorrectors 1; nCorrectors 2; nNonOrthogonalCorrectors 0;
-    p_rghRefCell 0; p_rghRefValue 0; }
-EOF
     periodicDuctGas
     if [ "$particles" = yes ]; then
         "$PNEUBEND_PYTHON" - > constant/fixed.particles <<'EOF'

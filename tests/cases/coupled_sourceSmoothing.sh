@@ -65,26 +65,6 @@ endTime 2e-3; deltaT 1e-3; writeControl timeStep; writeInterval 1;
 purgeWrite 0; writeFormat ascii; writePrecision 17; writeCompression off;
 timeFormat general; timePrecision 8; runTimeModifiable false; adjustTimeStep no;
 EOD
-    cat > system/fvSchemes <<EOD
-$header fvSchemes; }
-ddtSchemes { default Euler; }
-gradSchemes { default Gauss linear; }
-divSchemes { default none; div(phi,U) Gauss linear; div((nuEff*dev2(T(grad(U))))) Gauss linear; }
-laplacianSchemes { default Gauss linear corrected; }
-interpolationSchemes { default linear; }
-snGradSchemes { default corrected; }
-EOD
-    cat > system/fvSolution <<EOD
-$header fvSolution; }
-solvers
-{
-    p_rgh { solver PCG; preconditioner DIC; tolerance 1e-12; relTol 0; }
-    p_rghFinal { \$p_rgh; }
-    "U.*" { solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }
-}
-PIMPLE { momentumPredictor yes; nOuterCorrectors 1; nCorrectors 2; nNonOrthogonalCorrectors 0;
-    p_rghRefCell 0; p_rghRefValue 0; }
-EOD
     cat > system/decomposeParDict <<EOD
 $header decomposeParDict; }
 numberOfSubdomains 2; method simple; coeffs { n (1 2 1); }
