@@ -70,26 +70,31 @@ struct HertzMindlinNormal {
         result.sqrtNormalStiffnessMass = std::sqrt(normalStiffness * effectiveMass);
         result.elasticNormalForce = 2.0 / 3.0 * normalStiffness * normalOverlap;  // = 4/3 E* sqrt(R*) d^1.5
         double dampingForce = 0.0;  // along n, > 0 while approaching
+        double normalForce = 0.0;
         if (step > 0.0) {
             const double halfStepApproach = 0.5 * step * predictedNormalVelocity;  // -dn' dt/2
-            const double scale = std::sqrt(2.0 * pair.effectiveYoungsModulus * effectiveMass *
-                                           std::sqrt(effectiveRadius));  // sqrt(2 E* m* sqrt(R*))
+            const double sqrtRadius = std::sqrt(effectiveRadius);
+            const double scale =
+                std::sqrt(2.0 * pair.effectiveYoungsModulus * effectiveMass * sqrtRadius);  // sqrt(2 E* m* sqrt(R*))
             dampingForce = pair.normalDampingFactor * scale *
                            (dampingPotential(normalOverlap - halfStepApproach) -
                             dampingPotential(normalOverlap + halfStepApproach)) / step;
+            normalForce = result.elasticNormalForce + dampingForce;
+            if (clipNormalForce && predictedNormalVelocity > 0.0 && pair.normalDampingFactor > 0.0) {
+                // Separating: where the force turns negative within the step, the step's mean of the clipped
+                // force, not the clip of the step's mean (which is smaller: max is convex)
+                const double elasticFactor = 4.0 / 3.0 * pair.effectiveYoungsModulus * sqrtRadius;
+                const double dampingFactor = pair.normalDampingFactor * scale * predictedNormalVelocity;
+                const double endOverlap = normalOverlap - halfStepApproach;
+                if (normalForce < 0.0 || endOverlap <= 0.0 ||
+                    pointForce(elasticFactor, dampingFactor, endOverlap) < 0.0) {
+                    normalForce = clippedStepMean(elasticFactor, dampingFactor, normalOverlap,
+                                                  predictedNormalVelocity, step);
+                }
+            }
         } else {
             dampingForce = -pair.normalDampingFactor * result.sqrtNormalStiffnessMass * normalVelocity;
-        }
-        double normalForce = result.elasticNormalForce + dampingForce;
-        if (clipNormalForce && step > 0.0 && predictedNormalVelocity > 0.0 && pair.normalDampingFactor > 0.0) {
-            // Separating: where the force turns negative within the step, the step's mean of the clipped force,
-            // not the clip of the step's mean (which is smaller: max is convex)
-            const double endOverlap = normalOverlap - 0.5 * step * predictedNormalVelocity;
-            if (normalForce < 0.0 || endOverlap <= 0.0 ||
-                pointForce(pair, effectiveRadius, effectiveMass, endOverlap, predictedNormalVelocity) < 0.0) {
-                normalForce = clippedStepMean(pair, effectiveRadius, effectiveMass, normalOverlap,
-                                              predictedNormalVelocity, step);
-            }
+            normalForce = result.elasticNormalForce + dampingForce;
         }
         if (clipNormalForce && normalForce < 0.0) {
             normalForce = 0.0;
@@ -98,32 +103,27 @@ struct HertzMindlinNormal {
         return result;
     }
 
-    /// The law's force at the overlap dn [m] and normal velocity vn [m/s], not clipped: 0 for dn <= 0.
-    static double pointForce(const PairParameters& pair, double effectiveRadius, double effectiveMass,
-                             double overlap, double normalVelocity)
+    /// The law's force at the overlap dn [m], not clipped, 0 for dn <= 0: a dn^(3/2) - b dn^(1/4) with
+    /// a = (4/3) E* sqrt(R*) and b = D sqrt(2 E* m* sqrt(R*)) vn (the damping at the normal velocity vn).
+    static double pointForce(double elasticFactor, double dampingFactor, double overlap)
     {
         if (overlap <= 0.0) {
             return 0.0;
         }
         const double sqrtOverlap = std::sqrt(overlap);
-        const double elastic = 4.0 / 3.0 * pair.effectiveYoungsModulus * std::sqrt(effectiveRadius) * overlap *
-                               sqrtOverlap;
-        const double sqrtStiffnessMass = std::sqrt(2.0 * pair.effectiveYoungsModulus * effectiveMass *
-                                                   std::sqrt(effectiveRadius) * sqrtOverlap);  // sqrt(Sn m*)
-        return elastic - pair.normalDampingFactor * sqrtStiffnessMass * normalVelocity;
+        return elasticFactor * overlap * sqrtOverlap - dampingFactor * std::sqrt(sqrtOverlap);
     }
 
     /// The mean over the step centred on the force's time of max(0, F), the overlap moving at the predicted
     /// normal velocity (midpoint rule, clippedStepPoints points).
-    static double clippedStepMean(const PairParameters& pair, double effectiveRadius, double effectiveMass,
-                                  double overlap, double normalVelocity, double step)
+    static double clippedStepMean(double elasticFactor, double dampingFactor, double overlap, double normalVelocity,
+                                  double step)
     {
         constexpr int clippedStepPoints = 16;
         double sum = 0.0;
         for (int j = 0; j < clippedStepPoints; ++j) {
             const double time = ((j + 0.5) / clippedStepPoints - 0.5) * step;
-            sum += std::max(0.0, pointForce(pair, effectiveRadius, effectiveMass, overlap - normalVelocity * time,
-                                            normalVelocity));
+            sum += std::max(0.0, pointForce(elasticFactor, dampingFactor, overlap - normalVelocity * time));
         }
         return sum / clippedStepPoints;
     }
