@@ -60,6 +60,7 @@ breakdownRows = ['gas solve', 'DEM', 'DEM: neighbour search', 'DEM: particle-par
                  'DEM: particle-wall contacts', 'DEM: integration', 'DEM: injection',
                  'DEM: free flight (multiRate)', 'coupling', 'coupling: cell location',
                  'coupling: interpolation and drag', 'coupling: source assembly',
+                 'coupling: source smoothing',
                  'analysis', 'output', 'other', 'total']
 
 def checkBreakdown(t, what):

@@ -200,6 +200,17 @@ balance = [float(x) for x in re.findall(r'semiImplicit drag balance: .*relative 
 check(len(balance) == 2 and max(balance) < 1e-12,
       'semi     semiImplicit drag balance at every step within 1e-12 (%s)' % balance)
 
+# The run profile books the smoothing on a line of its own (S, K and the
+# semi-implicit correction's velocity change), nothing when it is off
+def smoothingSeconds(case):
+    text = open(os.path.join(top, case, 'log.pneuBendFoam')).read()
+    block = text[text.rindex('run profile over'):]
+    return float(re.search(r'^\s+coupling: source smoothing\s+(\S+) s', block, re.M).group(1))
+profile = {case: smoothingSeconds(case) for case in ('semi', 'control')}
+check(profile['semi'] > 0 and profile['control'] == 0,
+      'profile  the source smoothing\'s line: %.3g s smoothed (semi), %.3g s without (control)'
+      % (profile['semi'], profile['control']))
+
 _, Sserial = field(os.path.join(top, 'h2', '0.002', 'particleMomentumSource'))
 _, Sparallel = field(os.path.join(top, 'parallel', '0.002', 'particleMomentumSource'))
 difference = np.abs(Sparallel - Sserial).max() / np.abs(Sserial).max()

@@ -772,7 +772,13 @@ void Foam::demCloud::setDragCoefficient(volScalarField& K)
 
 Foam::vector Foam::demCloud::correctParticles(const volVectorField& U)
 {
-    return source_->correctParticles(U, coupling_->twoWay());
+    // (inside the solver's gas time: its smoothing is booked on its own
+    // line, addSolverTimes takes it out)
+    const scalar smoothingBefore = source_->smoothing().seconds();
+    const vector correction = source_->correctParticles(U, coupling_->twoWay());
+    profile_.smoothingInGasTime +=
+        source_->smoothing().seconds() - smoothingBefore;
+    return correction;
 }
 
 

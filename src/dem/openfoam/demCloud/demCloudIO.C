@@ -108,16 +108,20 @@ void Foam::demCloud::addSolverTimes
 )
 {
     // (concurrentDEM: the solver's gas time holds the wait for the DEM
-    // thread and finishStep(), booked on their own)
+    // thread and finishStep(), booked on their own; the semi-implicit
+    // correction's smoothing, booked on its line, in both modes)
     profile_.solverGasTime +=
-        gasSeconds - (concurrent() ? profile_.stepMainThreadTime : 0);
+        gasSeconds - (concurrent() ? profile_.stepMainThreadTime : 0)
+      - profile_.smoothingInGasTime;
     profile_.stepMainThreadTime = 0;
+    profile_.smoothingInGasTime = 0;
     profile_.solverOutputTime += outputSeconds;
 }
 
 
 void Foam::demCloud::writeProfile() const
 {
+    profile_.smoothingTime = source_->smoothing().seconds();
     profile_.write(cloudName_, core_->profile(), gasSteps_, concurrent());
 }
 

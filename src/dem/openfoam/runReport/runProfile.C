@@ -21,6 +21,8 @@ Foam::runProfile::runProfile()
     locateInNeighbourSearch(0),
     dragTime(0),
     sourceTime(0),
+    smoothingTime(0),
+    smoothingInGasTime(0),
     analysisTime(0),
     outputTime(0),
     solverGasTime(0),
@@ -68,10 +70,12 @@ void Foam::runProfile::write
     const scalar run = wallClock() - runStartClock;
     // (concurrentDEM: the DEM and the coupling ran on the DEM thread beside
     // the gas; the main thread's own time is the rest)
+    // (the smoothing ran on the main thread in both)
     const scalar other = concurrent
       ? run - solverGasTime - threadWaitTime - setupTime - analysisTime
-      - output
-      : run - solverGasTime - dem - coupling - analysisTime - output;
+      - output - smoothingTime
+      : run - solverGasTime - dem - coupling - smoothingTime - analysisTime
+      - output;
 
     // (decomposed: the slowest processor's time, and the mean; collective)
     const bool decomposed = Pstream::parRun();
@@ -115,6 +119,7 @@ void Foam::runProfile::write
     line("coupling: cell location", locateTime);
     line("coupling: interpolation and drag", dragTime);
     line("coupling: source assembly", sourceTime);
+    line("coupling: source smoothing", smoothingTime);
     line("analysis, wear and checks", analysisTime);
     line("output (fields and cloud)", output);
     if (concurrent)

@@ -7,13 +7,15 @@ Class
 Description
     The wall time of a coupled run by part: the gas (the solver's PIMPLE
     loop), the DEM phases (the core's own profile), the coupling (cell
-    location, interpolation and drag, source assembly), analysis and
-    output, per simulated second and as a share of the run.  The cloud and
+    location, interpolation and drag, source assembly, the source's
+    smoothing), analysis and output, per simulated second and as a share of
+    the run.  The cloud and
     its sub-models add their parts; write() logs the table every
     checkInterval gas steps and at the end of the run.
 
     With concurrentDEM the DEM and the coupling run on the DEM thread beside
-    the gas: the main thread's waits for it are a line of their own.
+    the gas: the main thread's waits for it are a line of their own (the
+    source's smoothing runs on the main thread).
 
     The measured profiles of the tutorials are in benchmarks/coupledRun.
 
@@ -70,6 +72,13 @@ public:
         //- Source assembly, coupling number, void fraction, the
         //  interpolator's set-up
         scalar sourceTime;
+
+        //- The momentum source's smoothing (sourceSmoothing: S, K and the
+        //  semi-implicit correction's velocity change), set at the profile's
+        //  write; its part inside the solver's gas time (the correction's)
+        //  is taken out of that at each step (smoothingInGasTime)
+        scalar smoothingTime;
+        scalar smoothingInGasTime;
 
         //- Run analysis, wear fields and state checks
         scalar analysisTime;

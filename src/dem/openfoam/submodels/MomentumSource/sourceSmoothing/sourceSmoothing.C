@@ -6,6 +6,8 @@
 #include "dictionaryChecks.H"
 #include "surfaceFields.H"
 
+#include <chrono>
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::sourceSmoothing::sourceSmoothing
@@ -18,7 +20,8 @@ Foam::sourceSmoothing::sourceSmoothing
     length_(0),
     nSteps_(0),
     faceWeight_(),
-    patchWeight_(mesh.boundary().size())
+    patchWeight_(mesh.boundary().size()),
+    seconds_(0)
 {
     const word key("sourceSmoothingLength");
     if (!cloudDict.found(key))
@@ -98,6 +101,7 @@ void Foam::sourceSmoothing::smoothField
     {
         return;
     }
+    const auto start = std::chrono::steady_clock::now();
     const labelUList& owner = mesh_.owner();
     const labelUList& neighbour = mesh_.neighbour();
     const scalarField& V = mesh_.V().field();
@@ -142,6 +146,10 @@ void Foam::sourceSmoothing::smoothField
         }
     }
     field.correctBoundaryConditions();
+    seconds_ += std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - start
+    ).count();
 }
 
 

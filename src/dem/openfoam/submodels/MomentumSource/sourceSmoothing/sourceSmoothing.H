@@ -87,6 +87,9 @@ class sourceSmoothing
         //- The same on the coupled patches' faces (empty elsewhere)
         PtrList<scalarField> patchWeight_;
 
+        //- Wall time spent smoothing so far [s] (the run profile's line)
+        mutable scalar seconds_;
+
 
     // Private Member Functions
 
@@ -120,6 +123,12 @@ public:
         label nSteps() const
         {
             return nSteps_;
+        }
+
+        //- Wall time of all smoothing so far [s]
+        scalar seconds() const
+        {
+            return seconds_;
         }
 
         //- Smooths the internal field in place (and updates its boundary)
