@@ -129,7 +129,7 @@ void Foam::runProfile::write
     line("other", other);
     line("total", run);
     // (decomposed: all processors' particle-steps over the slowest one's
-    // DEM and coupling time)
+    // DEM and coupling time; the smoothing, per cell, not in it)
     const scalar particleSteps =
         decomposed
       ? returnReduce(scalar(p.particleSteps), sumOp<scalar>())

@@ -9,9 +9,10 @@ Description
     loop), the DEM phases (the core's own profile), the coupling (cell
     location, interpolation and drag, source assembly, the source's
     smoothing), analysis and output, per simulated second and as a share of
-    the run.  The cloud and
-    its sub-models add their parts; write() logs the table every
-    checkInterval gas steps and at the end of the run.
+    the run.  The cloud and its sub-models add their parts; write() logs the
+    table every checkInterval gas steps and at the end of the run.  The DEM
+    throughput is per second of the DEM and the per-particle coupling: the
+    smoothing's work is per cell and left out of it.
 
     With concurrentDEM the DEM and the coupling run on the DEM thread beside
     the gas: the main thread's waits for it are a line of their own (the
