@@ -121,8 +121,11 @@ void Foam::demCloud::addSolverTimes
 
 void Foam::demCloud::writeProfile() const
 {
-    profile_.smoothingTime = source_->smoothing().seconds();
-    profile_.write(cloudName_, core_->profile(), gasSteps_, concurrent());
+    profile_.write
+    (
+        cloudName_, core_->profile(), gasSteps_, concurrent(),
+        source_->smoothing().seconds()
+    );
 }
 
 

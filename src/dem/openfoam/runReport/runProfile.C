@@ -21,7 +21,6 @@ Foam::runProfile::runProfile()
     locateInNeighbourSearch(0),
     dragTime(0),
     sourceTime(0),
-    smoothingTime(0),
     smoothingInGasTime(0),
     analysisTime(0),
     outputTime(0),
@@ -54,7 +53,8 @@ void Foam::runProfile::write
     const word& cloudName,
     const pneuBend::dem::StepProfile& core,
     const label gasSteps,
-    const bool concurrent
+    const bool concurrent,
+    const scalar smoothing
 ) const
 {
     // (decomposed: the departures' location ran inside the core's
@@ -73,8 +73,8 @@ void Foam::runProfile::write
     // (the smoothing ran on the main thread in both)
     const scalar other = concurrent
       ? run - solverGasTime - threadWaitTime - setupTime - analysisTime
-      - output - smoothingTime
-      : run - solverGasTime - dem - coupling - smoothingTime - analysisTime
+      - output - smoothing
+      : run - solverGasTime - dem - coupling - smoothing - analysisTime
       - output;
 
     // (decomposed: the slowest processor's time, and the mean; collective)
@@ -119,7 +119,7 @@ void Foam::runProfile::write
     line("coupling: cell location", locateTime);
     line("coupling: interpolation and drag", dragTime);
     line("coupling: source assembly", sourceTime);
-    line("coupling: source smoothing", smoothingTime);
+    line("coupling: source smoothing", smoothing);
     line("analysis, wear and checks", analysisTime);
     line("output (fields and cloud)", output);
     if (concurrent)

@@ -74,11 +74,9 @@ public:
         //  interpolator's set-up
         scalar sourceTime;
 
-        //- The momentum source's smoothing (sourceSmoothing: S, K and the
-        //  semi-implicit correction's velocity change), set at the profile's
-        //  write; its part inside the solver's gas time (the correction's)
-        //  is taken out of that at each step (smoothingInGasTime)
-        scalar smoothingTime;
+        //- Of the momentum source's smoothing (sourceSmoothing times it all:
+        //  write()'s smoothing), the part inside the solver's gas time (the
+        //  semi-implicit correction's), taken out of that at each step
         scalar smoothingInGasTime;
 
         //- Run analysis, wear fields and state checks
@@ -121,13 +119,15 @@ public:
         //- Seconds of a steady clock
         static double wallClock();
 
-        //- Logs the profile; dem: the core's phases
+        //- Logs the profile; dem: the core's phases, smoothing: the
+        //  momentum source's smoothing so far [s]
         void write
         (
             const word& cloudName,
             const pneuBend::dem::StepProfile& dem,
             const label gasSteps,
-            const bool concurrent
+            const bool concurrent,
+            const scalar smoothing
         ) const;
 };
 
