@@ -9,7 +9,7 @@
 # rho g (R + Lv) within 1 %), and the collision-free members have
 # particle-particle contacts switched off; the settings wallSurface,
 # stlKinkAngle, density, coupling and maxCo reach the run and a wall that is none of the
-# allowed ones is refused; the overlays of the run analysis
+# allowed ones is refused; gasFrom starts a member from another run's gas; the overlays of the run analysis
 # (pneuBendPlot) are made for every sweep; while members run, the sweep
 # prints their progress.
 #------------------------------------------------------------------------------
@@ -97,6 +97,8 @@ echo "ok   density=0.75: $cellsDense cells against $cellsStl at density 0.5"
 grep -q 'Gas equations: with the gas volume fraction alphac' runs/resolution/voidage/log.pneuBendFoam \
     || { echo "FAIL coupling=voidFraction did not reach the run"; grep 'Gas equations' runs/resolution/voidage/log.pneuBendFoam; exit 1; }
 echo "ok   coupling=voidFraction: $(grep -h 'Gas equations' runs/resolution/voidage/log.pneuBendFoam)"
+# (the dense member, kept for gasFrom below: a sweep run again replaces its runs)
+mkdir -p sources && cp -r runs/resolution/dense sources/dense
 printf 'resolution  bad  wallSurface=stlFile\n' > badRuns
 if ./Allrun resolution -definitions badRuns -short -coarse > log.bad 2>&1; then
     echo "FAIL wallSurface=stlFile was accepted"; exit 1
@@ -125,4 +127,39 @@ if ./Allrun courant -definitions badRuns -short -coarse > log.bad 2>&1; then
 fi
 grep -q "maxCo needs the gas step from a Courant target" log.bad || { echo "FAIL maxCo at reference:"; cat log.bad; exit 1; }
 echo "ok   maxCo=9 and maxCo at speed reference refused"
+
+# gasFrom: a member starts from another run's gas at one of its times, mapped
+# onto its mesh.  The source, the gas alone: the dense member's 0.02 s fields
+# relabelled 0.01 s, without its particles.  The mapped member starts at
+# 0.01 s with the source's developed flow (its first Courant number as the
+# source's last, where a start from rest has about 1 % of it); a time with
+# particles, one past the member's injection start and a value without a
+# time are refused, each naming what is allowed
+src=sources/gasAlone
+cp -r sources/dense "$src" && mv "$src/0.02" "$src/0.01" && rm -rf "$src/0.01/lagrangian" "$src/0.01/uniform"
+printf 'mapped  fromGas  density=0.75 gasFrom=sources/gasAlone@0.01\n' > mappedRuns
+./Allrun mapped -definitions mappedRuns -short -coarse -j 1 > log.mapped 2>&1 || { cat log.mapped; exit 1; }
+mappedLog=runs/mapped/fromGas/log.pneuBendFoam
+grep -q 'Consistently creating and mapping fields for time 0.01' runs/mapped/fromGas/log.mapFields \
+    || { echo "FAIL the gas was not mapped at 0.01 s:"; tail -n 20 runs/mapped/fromGas/log.mapFields; exit 1; }
+first=$(awk '/^Time = / { print $3; exit }' "$mappedLog")
+awk -v t="$first" 'BEGIN { exit !(t > 0.01 && t < 0.011) }' \
+    || { echo "FAIL the mapped member's first step is at t = $first s, not just after 0.01 s"; exit 1; }
+coFirst=$(awk '/^Courant Number mean/ { print $4; exit }' "$mappedLog")
+coSource=$(awk '/^Courant Number mean/ { c = $4 } END { print c }' sources/dense/log.pneuBendFoam)
+coRest=$(awk '/^Courant Number mean/ { print $4; exit }' sources/dense/log.pneuBendFoam)
+awk -v a="$coFirst" -v b="$coSource" 'BEGIN { exit !(a > 0.5 * b && a < 2 * b) }' \
+    || { echo "FAIL the mapped member's first mean Courant number $coFirst is not the source's last, $coSource"; exit 1; }
+echo "ok   gasFrom: starts at t = $first s, first mean Courant number $coFirst (the source's last $coSource, from rest $coRest)"
+for bad in "sources/dense@0.02:holds particles (allowed: a time of the gas alone" \
+           "sources/gasAlone@0.6:out of range (allowed: (0, 0.5]" \
+           "sources/gasAlone:expected CASE@TIME"; do
+    [ "${bad%%:*}" = sources/gasAlone@0.6 ] && cp -r "$src/0.01" "$src/0.6"
+    printf 'mapped  bad  gasFrom=%s\n' "${bad%%:*}" > badRuns
+    if ./Allrun mapped -definitions badRuns -short -coarse > log.bad 2>&1; then
+        echo "FAIL gasFrom=${bad%%:*} was accepted"; exit 1
+    fi
+    grep -qF "${bad#*:}" log.bad || { echo "FAIL gasFrom=${bad%%:*}:"; cat log.bad; exit 1; }
+    echo "ok   gasFrom=${bad%%:*} refused: $(grep -h 'gasFrom' log.bad | head -n 1)"
+done
 echo PASS
