@@ -134,7 +134,8 @@ echo "ok   maxCo=9 and maxCo at speed reference refused"
 # 0.01 s with the source's developed flow (its first Courant number as the
 # source's last, where a start from rest has about 1 % of it); a time with
 # particles, one past the member's injection start and a value without a
-# time are refused, each naming what is allowed
+# time are refused, each naming what is allowed; its Allrun reports the
+# pressure drop of its own start's folder
 src=sources/gasAlone
 cp -r sources/dense "$src" && mv "$src/0.02" "$src/0.01" && rm -rf "$src/0.01/lagrangian" "$src/0.01/uniform"
 printf 'mapped  fromGas  density=0.75 gasFrom=sources/gasAlone@0.01\n' > mappedRuns
@@ -151,6 +152,11 @@ coRest=$(awk '/^Courant Number mean/ { print $4; exit }' sources/dense/log.pneuB
 awk -v a="$coFirst" -v b="$coSource" 'BEGIN { exit !(a > 0.5 * b && a < 2 * b) }' \
     || { echo "FAIL the mapped member's first mean Courant number $coFirst is not the source's last, $coSource"; exit 1; }
 echo "ok   gasFrom: starts at t = $first s, first mean Courant number $coFirst (the source's last $coSource, from rest $coRest)"
+# (its Allrun reports the pressure drop of its own start's folder, at its end)
+dpLine=$(grep -A1 '^Pressure drop \[Pa\]' runs/mapped/fromGas/log.Allrun | tail -n 1)
+awk -v t="${dpLine%%[[:space:]]*}" 'BEGIN { exit !(t + 0 > 0.0199) }' \
+    || { echo "FAIL the mapped member's Allrun reports no pressure drop at its end:"; cat runs/mapped/fromGas/log.Allrun; exit 1; }
+echo "ok   gasFrom: the member's Allrun reports the pressure drop at its end: $dpLine"
 for bad in "sources/dense@0.02:holds particles (allowed: a time of the gas alone" \
            "sources/gasAlone@0.6:out of range (allowed: (0, 0.5]" \
            "sources/gasAlone:expected CASE@TIME"; do
