@@ -8,10 +8,10 @@
 # meshes and outlet heights follow the geometry (hydrostatic head
 # rho g (R + Lv) within 1 %), and the collision-free members have
 # particle-particle contacts switched off; the settings wallSurface,
-# stlKinkAngle, density, coupling and maxCo reach the run and a wall that is none of the
-# allowed ones is refused; gasFrom starts a member from another run's gas; the overlays of the run analysis
-# (pneuBendPlot) are made for every sweep; while members run, the sweep
-# prints their progress.
+# stlKinkAngle, density, coupling and maxCo reach the run and a wall that is
+# none of the allowed ones is refused; gasFrom starts a member from another
+# run's gas; the overlays of the run analysis (pneuBendPlot) are made for
+# every sweep; while members run, the sweep prints their progress.
 #------------------------------------------------------------------------------
 . "$PNEUBEND_DIR/tests/cases/coupled_functions"
 mkdir pneumaticBend
