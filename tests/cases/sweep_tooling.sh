@@ -74,12 +74,13 @@ PYEOF
 
 # The settings of the wall and mesh comparison: the DEM's wall from the STL
 # pneuBendMesh -stl writes (at a given kink angle) and a denser CFD mesh
-# (after -coarse's density 0.5, the member's own density wins); a wall that
-# is none of the three is refused naming the allowed ones
+# (after -coarse's density 0.5, the member's own density wins), the gas
+# velocity at the particles from their cells (interpolation=cell); a wall or
+# an interpolation that is none of the allowed ones is refused naming them
 cat > resolutionRuns <<'DEFS'
 resolution  stl1    wallSurface=triSurface stlKinkAngle=1
 resolution  dense   density=0.75
-resolution  voidage coupling=voidFraction
+resolution  voidage coupling=voidFraction interpolation=cell
 DEFS
 ./Allrun resolution -definitions resolutionRuns -short -coarse -j 2 > log.resolution 2>&1 \
     || { cat log.resolution; exit 1; }
@@ -97,6 +98,9 @@ echo "ok   density=0.75: $cellsDense cells against $cellsStl at density 0.5"
 grep -q 'Gas equations: with the gas volume fraction alphac' runs/resolution/voidage/log.pneuBendFoam \
     || { echo "FAIL coupling=voidFraction did not reach the run"; grep 'Gas equations' runs/resolution/voidage/log.pneuBendFoam; exit 1; }
 echo "ok   coupling=voidFraction: $(grep -h 'Gas equations' runs/resolution/voidage/log.pneuBendFoam)"
+grep -q '^demCloud demCloud: coupling voidFraction, interpolation cell every' runs/resolution/voidage/log.pneuBendFoam \
+    || { echo "FAIL interpolation=cell did not reach the run:"; grep '^demCloud demCloud' runs/resolution/voidage/log.pneuBendFoam; exit 1; }
+echo "ok   interpolation=cell: $(grep -h '^demCloud demCloud' runs/resolution/voidage/log.pneuBendFoam | cut -c1-80)"
 # (the dense member, kept for gasFrom below: a sweep run again replaces its runs)
 mkdir -p sources && cp -r runs/resolution/dense sources/dense
 printf 'resolution  bad  wallSurface=stlFile\n' > badRuns
@@ -106,6 +110,13 @@ fi
 grep -q "wallSurface 'stlFile' is not allowed (allowed: meshFaces, bendGeometry, triSurface)" log.bad \
     || { echo "FAIL the refusal does not name the allowed walls:"; cat log.bad; exit 1; }
 echo "ok   wallSurface=stlFile refused: $(grep -h 'not allowed' log.bad)"
+printf 'resolution  bad  interpolation=linear\n' > badRuns
+if ./Allrun resolution -definitions badRuns -short -coarse > log.bad 2>&1; then
+    echo "FAIL interpolation=linear was accepted"; exit 1
+fi
+grep -q "interpolation 'linear' is not allowed (allowed: cell, cellPoint)" log.bad \
+    || { echo "FAIL the refusal does not name the allowed interpolations:"; cat log.bad; exit 1; }
+echo "ok   interpolation=linear refused: $(grep -h 'not allowed' log.bad)"
 
 # speed fast's Courant target per member (maxCo=, the study's RbyD1_noPP):
 # it reaches the run's gas step; out of (0, 6.5] or without the gas step
