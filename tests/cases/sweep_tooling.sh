@@ -103,20 +103,18 @@ grep -q '^demCloud demCloud: coupling voidFraction, interpolation cell every' ru
 echo "ok   interpolation=cell: $(grep -h '^demCloud demCloud' runs/resolution/voidage/log.pneuBendFoam | cut -c1-80)"
 # (the dense member, kept for gasFrom below: a sweep run again replaces its runs)
 mkdir -p sources && cp -r runs/resolution/dense sources/dense
-printf 'resolution  bad  wallSurface=stlFile\n' > badRuns
-if ./Allrun resolution -definitions badRuns -short -coarse > log.bad 2>&1; then
-    echo "FAIL wallSurface=stlFile was accepted"; exit 1
-fi
-grep -q "wallSurface 'stlFile' is not allowed (allowed: meshFaces, bendGeometry, triSurface)" log.bad \
-    || { echo "FAIL the refusal does not name the allowed walls:"; cat log.bad; exit 1; }
-echo "ok   wallSurface=stlFile refused: $(grep -h 'not allowed' log.bad)"
-printf 'resolution  bad  interpolation=linear\n' > badRuns
-if ./Allrun resolution -definitions badRuns -short -coarse > log.bad 2>&1; then
-    echo "FAIL interpolation=linear was accepted"; exit 1
-fi
-grep -q "interpolation 'linear' is not allowed (allowed: cell, cellPoint)" log.bad \
-    || { echo "FAIL the refusal does not name the allowed interpolations:"; cat log.bad; exit 1; }
-echo "ok   interpolation=linear refused: $(grep -h 'not allowed' log.bad)"
+# refused SETTING MESSAGE: a member with SETTING stops the sweep with MESSAGE
+refused()
+{
+    printf 'resolution  bad  %s\n' "$1" > badRuns
+    if ./Allrun resolution -definitions badRuns -short -coarse > log.bad 2>&1; then
+        echo "FAIL $1 was accepted"; exit 1
+    fi
+    grep -qF "$2" log.bad || { echo "FAIL the refusal of $1 does not say '$2':"; cat log.bad; exit 1; }
+    echo "ok   $1 refused: $(grep -h 'not allowed' log.bad)"
+}
+refused wallSurface=stlFile "wallSurface 'stlFile' is not allowed (allowed: meshFaces, bendGeometry, triSurface)"
+refused interpolation=linear "interpolation 'linear' is not allowed (allowed: cell, cellPoint)"
 
 # speed fast's Courant target per member (maxCo=, the study's RbyD1_noPP):
 # it reaches the run's gas step; out of (0, 6.5] or without the gas step
