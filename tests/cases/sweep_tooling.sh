@@ -100,7 +100,7 @@ grep -q 'Gas equations: with the gas volume fraction alphac' runs/resolution/voi
 echo "ok   coupling=voidFraction: $(grep -h 'Gas equations' runs/resolution/voidage/log.pneuBendFoam)"
 grep -q '^demCloud demCloud: coupling voidFraction, interpolation cell every' runs/resolution/voidage/log.pneuBendFoam \
     || { echo "FAIL interpolation=cell did not reach the run:"; grep '^demCloud demCloud' runs/resolution/voidage/log.pneuBendFoam; exit 1; }
-echo "ok   interpolation=cell: $(grep -h '^demCloud demCloud' runs/resolution/voidage/log.pneuBendFoam | cut -c1-80)"
+echo "ok   interpolation=cell: $(grep -h '^demCloud demCloud: coupling' runs/resolution/voidage/log.pneuBendFoam | cut -c1-80)"
 # (the dense member, kept for gasFrom below: a sweep run again replaces its runs)
 mkdir -p sources && cp -r runs/resolution/dense sources/dense
 # refused SETTING MESSAGE: a member with SETTING stops the sweep with MESSAGE
